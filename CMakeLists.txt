@@ -29,16 +29,13 @@ target_compile_features(flexarm INTERFACE cxx_std_17)
 
 # The project's own code is built with this warning policy; third-party headers come in as SYSTEM (Eigen, Boost,
 # Catch2, CLI11, yaml-cpp, nlohmann_json and SUNDIALS are imported targets). -Wconversion as GCC means it: clang's
-# also turns on -Wsign-conversion, which is left off so that both compilers apply the same policy. Targets with the
-# property FLEXARM_WARNINGS_EXEMPT (code being brought under the policy later, listed at the end of this file)
-# keep the older -Wall -Wextra -Wpedantic -Wshadow, without -Werror.
+# also turns on -Wsign-conversion, which is left off so that both compilers apply the same policy.
 option(FLEXARM_WARNINGS_AS_ERRORS "Build the project's own code with -Werror" OFF)
 add_library(flexarm_warnings INTERFACE)
-set(flexarm_strict "$<NOT:$<BOOL:$<TARGET_PROPERTY:FLEXARM_WARNINGS_EXEMPT>>>")
-target_compile_options(flexarm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
-  "$<${flexarm_strict}:-Wconversion;-Wnon-virtual-dtor;-Woverloaded-virtual>"
-  "$<$<AND:${flexarm_strict},$<CXX_COMPILER_ID:Clang>>:-Wno-sign-conversion>"
-  "$<$<AND:${flexarm_strict},$<BOOL:${FLEXARM_WARNINGS_AS_ERRORS}>>:-Werror>")
+target_compile_options(flexarm_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wnon-virtual-dtor -Woverloaded-virtual
+  "$<$<CXX_COMPILER_ID:Clang>:-Wno-sign-conversion>"
+  "$<$<BOOL:${FLEXARM_WARNINGS_AS_ERRORS}>:-Werror>")
 
 set(FLEXARM_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 set(FLEXARM_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/flexarm)
@@ -76,22 +73,4 @@ if(FLEXARM_BUILD_BENCHMARKS)
 endif()
 if(FLEXARM_BUILD_FUZZERS)
   add_subdirectory(fuzz)
-endif()
-
-# Not yet under the strict warning policy (another developer's work in progress; to be brought in later).
-file(GLOB flexarm_exempt_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/optimization/test_*.cpp)
-set(flexarm_exempt_targets flexarm_optimization bench_optimization test_bang_coast_bang test_input_shaping
-  test_cli_compare)
-foreach(source IN LISTS flexarm_exempt_tests)
-  get_filename_component(name ${source} NAME_WE)
-  list(APPEND flexarm_exempt_targets ${name})
-endforeach()
-foreach(target IN LISTS flexarm_exempt_targets)
-  if(TARGET ${target})
-    set_property(TARGET ${target} PROPERTY FLEXARM_WARNINGS_EXEMPT ON)
-  endif()
-endforeach()
-# The `compare` subcommand's source, inside the (strict) CLI library: warnings stay warnings there.
-if(TARGET flexarm_cli_lib AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/compare_command.cpp)
-  set_source_files_properties(src/cli/compare_command.cpp DIRECTORY src/cli PROPERTIES COMPILE_OPTIONS "-Wno-error")
 endif()

@@ -5,13 +5,10 @@
 #   2. clang-tidy (.clang-tidy) on the project's own .cpp files in src/ and fuzz/;
 #   3. cppcheck (warning, performance, portability) on src/, tests/, bench/, fuzz/ and docs/;
 #   4. each libFuzzer target (the `fuzz` preset) for FLEXARM_FUZZ_SECONDS (default 20) on its corpus in fuzz/corpus/.
-# The optimisation files (COIN-OR CLP) are not yet in the sanitizer build or the clang-tidy run; cppcheck covers them.
 # Each step prints its wall time; any finding fails the script.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${FLEXARM_FUZZ_SECONDS:-20}
-excluded=(src/optimization tests/optimization tests/core/test_bang_coast_bang.cpp tests/core/test_input_shaping.cpp
-          bench/bench_optimization.cpp src/cli/compare_command.cpp tests/cli/test_cli_compare.cpp)
 
 step() {  # step NAME COMMAND...: runs it, prints the time it took
   local name=$1 start=$SECONDS
@@ -21,12 +18,6 @@ step() {  # step NAME COMMAND...: runs it, prints the time it took
   echo "== check: $name: $((SECONDS - start)) s" >&2
 }
 
-is_excluded() {
-  local file=$1 prefix
-  for prefix in "${excluded[@]}"; do [[ $file == "$prefix"* ]] && return 0; done
-  return 1
-}
-
 sanitizers() {
   cmake --preset asan >/dev/null
   cmake --build --preset asan
@@ -34,18 +25,16 @@ sanitizers() {
 }
 
 tidy() {
-  local files=() file
-  for file in src/*/*.cpp; do is_excluded "$file" || files+=("$file"); done
   cmake --preset fuzz >/dev/null  # compile commands for fuzz/ (configure only; built in the fuzz step)
   # Compile commands: the asan build's for src/ (clang), the fuzz preset's for fuzz/.
-  { printf '%s\n' "${files[@]}" | xargs -P 2 -n 4 clang-tidy -p build/asan --quiet 2>&1
+  { printf '%s\n' src/*/*.cpp | xargs -P 2 -n 4 clang-tidy -p build/asan --quiet 2>&1
     printf '%s\n' fuzz/*.cpp | xargs -P 2 -n 2 clang-tidy -p build/fuzz --quiet 2>&1; } |
     { grep -v -e '^[0-9]* warnings\? generated\.$' -e '^Suppressed [0-9]* warnings' \
              -e '^Use -header-filter=' -e '^$' || true; } > build/asan/clang-tidy.log
   if [ -s build/asan/clang-tidy.log ]; then cat build/asan/clang-tidy.log >&2; return 1; fi
 }
 
-static_analysis() {  # all of the project's own code, the optimisation files included
+static_analysis() {  # all of the project's own code
   cppcheck --enable=warning,performance,portability --std=c++17 --inline-suppr --error-exitcode=1 --quiet -j 2 \
     --suppress=missingIncludeSystem -I include -I src/cli -I tests/support \
     src tests bench fuzz docs/example_plan.cpp

@@ -54,7 +54,7 @@ class BSplineBasis {
   int degree() const noexcept { return degree_; }
   int intervals() const noexcept { return intervals_; }
   int size() const noexcept { return intervals_ + degree_; }  ///< number of control points
-  Scalar breakpoint(int k) const { return knots_[static_cast<std::size_t>(k + degree_)]; }
+  Scalar breakpoint(int k) const { return knot(k + degree_); }
   std::vector<Scalar> breakpoints() const {
     std::vector<Scalar> points;
     for (int k = 0; k <= intervals_; ++k) points.push_back(breakpoint(k));
@@ -72,13 +72,12 @@ class BSplineBasis {
   Matrix derivatives(int interval, const Scalar& x, int orders) const {
     const int p = degree_;
     const int span = interval + p;
-    const auto& U = knots_;
     Matrix ndu(p + 1, p + 1);
     std::vector<Scalar> left(static_cast<std::size_t>(p + 1)), right(static_cast<std::size_t>(p + 1));
     ndu(0, 0) = Scalar(1);
     for (int j = 1; j <= p; ++j) {
-      left[j] = x - U[static_cast<std::size_t>(span + 1 - j)];
-      right[j] = U[static_cast<std::size_t>(span + j)] - x;
+      left[j] = x - knot(span + 1 - j);
+      right[j] = knot(span + j) - x;
       Scalar saved(0);
       for (int r = 0; r < j; ++r) {
         ndu(j, r) = right[r + 1] + left[j - r];  // lower triangle: knot differences
@@ -124,6 +123,8 @@ class BSplineBasis {
   }
 
  private:
+  const Scalar& knot(int index) const { return knots_[static_cast<std::size_t>(index)]; }
+
   int degree_;
   int intervals_;
   std::vector<Scalar> knots_;

@@ -116,7 +116,7 @@ nlohmann::json comparison_json(const opt::Comparison& comparison) {
 
 Table curve_table(const opt::Comparison& comparison) {
   Table table;
-  table.columns.push_back("frequency_error");
+  table.columns.emplace_back("frequency_error");
   for (const auto& row : comparison.methods) table.columns.push_back(row.key);
   for (std::size_t k = 0; k < comparison.curve_errors.size(); ++k) {
     table.cells.push_back(comparison.curve_errors[k]);

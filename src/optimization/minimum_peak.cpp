@@ -2,6 +2,7 @@
 #include "flexarm/optimization/minimum_peak.hpp"
 
 #include <algorithm>
+#include <boost/math/constants/constants.hpp>
 #include <boost/math/quadrature/gauss.hpp>
 #include <cmath>
 #include <complex>
@@ -16,6 +17,7 @@ namespace {
 
 using Row = Eigen::RowVectorXd;
 using Complex = std::complex<double>;
+constexpr double kPi = boost::math::double_constants::pi;
 
 void validate_family(const ProfileFamily& family, int modes, int& degree, int& grid) {
   degree = family.degree == 0 ? 2 * modes + 4 : family.degree;
@@ -59,7 +61,7 @@ void validate_band(const RobustnessBand& band, int modes) {
 class SplineProblem {
  public:
   SplineProblem(const ModalModel<double>& model, double duration, int degree, const ProfileFamily& family)
-      : model_(model), duration_(duration), basis_(degree, family_breakpoints(family)), fixed_(2 * model.modes() + 2),
+      : basis_(degree, family_breakpoints(family)), fixed_(2 * model.modes() + 2),
         operator_(mode_operator(model, duration, 1)) {}
 
   const BSplineBasis<double>& basis() const { return basis_; }
@@ -151,8 +153,6 @@ class SplineProblem {
     for (Eigen::Index k = 0; k < nodes_.size(); ++k) node_rows_.row(k) = row(nodes_(k));
   }
 
-  const ModalModel<double>& model_;
-  double duration_;
   BSplineBasis<double> basis_;
   int fixed_;
   OperatorCoefficients<double> operator_;
@@ -182,7 +182,7 @@ Outcome solve_normalised(const ModalModel<double>& model, double T, double trave
   const int intervals = options.family.intervals;
   for (int k = 0; k < intervals; ++k) {
     const double a = problem.basis().breakpoint(k), b = problem.basis().breakpoint(k + 1);
-    for (int j = 0; j < grid; ++j) points.push_back(a + (b - a) * (1 - std::cos(M_PI * (j + 0.5) / grid)) / 2);
+    for (int j = 0; j < grid; ++j) points.push_back(a + (b - a) * (1 - std::cos(kPi * (j + 0.5) / grid)) / 2);
   }
   points.push_back(0);
   points.push_back(1);
@@ -216,10 +216,10 @@ Outcome solve_normalised(const ModalModel<double>& model, double T, double trave
   };
   auto add_robust_sample = [&](int i, double omega) {
     const int sides = options.robustness->polygon;
-    const double apothem = amplitude_bound(i, omega) * std::cos(M_PI / sides);
+    const double apothem = amplitude_bound(i, omega) * std::cos(kPi / sides);
     const Eigen::RowVectorXcd spectrum = problem.spectrum_row(omega * T);
     for (int k = 0; k < sides; ++k) {
-      const double angle = 2 * M_PI * k / sides;
+      const double angle = 2 * kPi * k / sides;
       const Row full = std::cos(angle) * spectrum.real() + std::sin(angle) * spectrum.imag();
       Row free_part;
       double fixed_part;
@@ -391,7 +391,7 @@ std::vector<double> family_breakpoints(const ProfileFamily& family) {
   const int N = std::max(family.intervals, 1);
   for (int k = 0; k <= N; ++k) {
     const double u = double(k) / N;
-    points.push_back(u - family.grading * std::sin(4 * M_PI * u) / (4 * M_PI));
+    points.push_back(u - family.grading * std::sin(4 * kPi * u) / (4 * kPi));
   }
   points.front() = 0;
   points.back() = 1;
