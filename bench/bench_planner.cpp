@@ -38,6 +38,31 @@ void plan_naive(benchmark::State& state) {
 }
 BENCHMARK(plan_naive)->Arg(3)->Arg(10)->Arg(20)->Unit(benchmark::kMicrosecond);
 
+// The planners' final check (plan_flexarm includes it): the exact response to the torque, each mode by the
+// particular solution where it is accurate enough, against the baseline of Duhamel quadrature for every mode.
+void torque_response_flexarm(benchmark::State& state) {
+  const auto& model = model_with(static_cast<int>(state.range(0)));
+  const auto plan = flexarm::plan_rest_to_rest(model, flexarm::RestToRest<double>{0, kQuarterTurn, 2.0});
+  const auto rest = flexarm::ArmState<double>::rest(0, model.modes());
+  for (auto _ : state) benchmark::DoNotOptimize(plan.response_to_torque(rest, 1e-13).deflection.sum());
+}
+BENCHMARK(torque_response_flexarm)->Arg(3)->Arg(10)->Arg(20)->Unit(benchmark::kMicrosecond);
+
+void torque_response_quadrature(benchmark::State& state) {
+  const auto& model = model_with(static_cast<int>(state.range(0)));
+  const auto plan = flexarm::plan_rest_to_rest(model, flexarm::RestToRest<double>{0, kQuarterTurn, 2.0});
+  const Eigen::VectorXd torque = plan.coefficients().row(0).transpose();  // one piece
+  for (auto _ : state) {
+    double sum = 0;
+    for (int i = 0; i < model.modes(); ++i)
+      sum += flexarm::detail::quadrature_step<double>(torque, model.frequencies()(i), 0.0, model.input_gains()(i),
+                                                      {0, 0}, 2.0)
+                 .deflection;
+    benchmark::DoNotOptimize(sum);
+  }
+}
+BENCHMARK(torque_response_quadrature)->Arg(3)->Arg(10)->Arg(20)->Unit(benchmark::kMicrosecond);
+
 template <int Modes>
 void evaluate_flexarm(benchmark::State& state) {
   const auto model = flexarm::ModalModel<double, Modes>::from_arm(flexarm::paper_arm<double>(), 3);

@@ -174,7 +174,8 @@ class BangCoastBangProfile {
 /// The move is exactly rest-to-rest on the model (as plan_rest_to_rest); what changes is the torque: close to the
 /// rigid bang-bang torque +-4 J (theta_f - theta_i) / T^2 instead of the polynomial's late, high peak.
 /// @throws InvalidInput for a bad duration, angle, robust order, transition, coast or smoothness
-///         (smoothness below 2 m n_e would make the torque jump); NumericalLimit when the plan overflows.
+///         (smoothness below 2 m n_e would make the torque jump); NumericalLimit when the plan overflows or
+///         misses the rest states (README, Numerical limits).
 template <class Scalar, int Modes>
 Plan<Scalar, Modes> plan_bang_coast_bang(const ModalModel<Scalar, Modes>& model, const RestToRest<Scalar>& move,
                                          const BangCoastBangOptions& options = {}) {
@@ -188,8 +189,11 @@ Plan<Scalar, Modes> plan_bang_coast_bang(const ModalModel<Scalar, Modes>& model,
                   std::to_string(lowest) + " (2 m n_e, for a continuous torque) to " +
                       std::to_string((kMaxCoefficients - 4) / 2));
   const BangCoastBangProfile<Scalar> shape(Scalar(options.transition), Scalar(options.coast), r);
-  return Plan<Scalar, Modes>(model, move.duration,
-                             shape.shape(move.initial_angle, move.final_angle - move.initial_angle), m);
+  Plan<Scalar, Modes> plan(model, move.duration,
+                           shape.shape(move.initial_angle, move.final_angle - move.initial_angle), m);
+  detail::check_end_states(model, plan, ArmState<Scalar, Modes>::rest(move.initial_angle, n),
+                           ArmState<Scalar, Modes>::rest(move.final_angle, n), plan.degree());
+  return plan;
 }
 
 }  // namespace flexarm

@@ -29,6 +29,7 @@
 #include "flexarm/modal_model.hpp"
 #include "flexarm/operator_polynomial.hpp"
 #include "flexarm/rest_profile.hpp"
+#include "flexarm/torque_response.hpp"
 
 namespace flexarm {
 
@@ -117,6 +118,27 @@ struct ControlReference {
   Scalar clamped_angle_rate{0};  ///< theta_c,d'
 };
 
+namespace detail {
+
+template <class Scalar, int Modes>
+void validate_state(const ArmState<Scalar, Modes>& state, int modes, const std::string& name) {
+  require(boost::math::isfinite(state.angle), name + ".angle", state.angle, "a finite angle [rad]");
+  require(boost::math::isfinite(state.angle_rate), name + ".angle_rate", state.angle_rate, "a finite rate [rad/s]");
+  const std::string one_per_mode = std::to_string(modes) + " (one per mode)";
+  if (state.deflection.size() != modes) throw_size(name + ".deflection", state.deflection.size(), one_per_mode);
+  if (state.deflection_rate.size() != modes)
+    throw_size(name + ".deflection_rate", state.deflection_rate.size(), one_per_mode);
+  for (int i = 0; i < modes; ++i) {
+    const std::string index = "[" + std::to_string(i + 1) + "]";
+    require(boost::math::isfinite(state.deflection(i)), name + ".deflection" + index, state.deflection(i),
+            "a finite value");
+    require(boost::math::isfinite(state.deflection_rate(i)), name + ".deflection_rate" + index,
+            state.deflection_rate(i), "a finite value");
+  }
+}
+
+}  // namespace detail
+
 /// What evaluate() found; outside [0, T] the sample is the boundary state with zero torque.
 enum class EvalStatus { ok, before_start, after_end, not_finite_time };
 
@@ -163,6 +185,31 @@ class Plan {
   const Vector& output_coefficients() const noexcept { return design_.deflection_weights; }
   const State& initial_state() const noexcept { return initial_; }
   const State& final_state() const noexcept { return final_; }
+  /// The state at T of the modal model driven from `initial` by this plan's torque alone: eqs. (2)-(3) integrated
+  /// exactly piece by piece (torque_response.hpp), independently of the tabulated states. `accuracy` (in each
+  /// delta_i's units; 0: as accurate as double allows) lets the cheaper method do where it is enough. Allocates.
+  State response_to_torque(const State& initial, const Scalar& accuracy = Scalar(0)) const {
+    const int n = model_.modes();
+    detail::validate_state(initial, n, "initial");
+    State state = initial;
+    const Eigen::Index width = degree_ + 1;
+    for (int piece = 0; piece < pieces(); ++piece) {
+      const Eigen::Matrix<Scalar, Eigen::Dynamic, 1> c = torque_coefficients_.segment(piece * width, width);
+      const auto left = static_cast<std::size_t>(piece);
+      const Scalar length = breakpoints_[left + 1] - breakpoints_[left];
+      detail::rigid_step(c, model_.total_inertia(), length, state.angle, state.angle_rate);
+      for (int i = 0; i < n; ++i) {
+        const auto next = detail::oscillator_step<Scalar>(c, model_.frequencies()(i), model_.damping()(i),
+                                                          model_.input_gains()(i),
+                                                          {state.deflection(i), state.deflection_rate(i)}, length,
+                                                          Scalar(accuracy));
+        state.deflection(i) = next.deflection;
+        state.deflection_rate(i) = next.rate;
+      }
+    }
+    return state;
+  }
+
   /// max |tau_d| over [0, T].
   Scalar peak_torque() const noexcept { return peak_torque_; }
   /// The Chebyshev coefficients of every quantity (rows as kQuantities); piece p takes columns
@@ -537,10 +584,72 @@ void validate_move(const ModalModel<Scalar, Modes>& model, const RestToRest<Scal
   require(boost::math::isfinite(move.final_angle), "final_angle", move.final_angle, "a finite angle [rad]");
 }
 
+/// The size of a state's motion in joint-angle units [rad]: rates times the duration, deflections through their
+/// weights phi_i'(0) in the clamped angle theta_c (eq. (4)).
+template <class Scalar, int Modes>
+Scalar motion_size(const ModalModel<Scalar, Modes>& model, const ArmState<Scalar, Modes>& state,
+                   const Scalar& duration) {
+  using std::abs;
+  const auto& gains = model.input_gains();
+  Scalar size = abs(state.angle_rate) * duration;
+  if (model.modes() > 0)
+    size = std::max({size, Scalar(gains.cwiseProduct(state.deflection).cwiseAbs().maxCoeff()),
+                     Scalar(gains.cwiseProduct(state.deflection_rate).cwiseAbs().maxCoeff() * duration)});
+  return size;
+}
+
+/// The largest difference between two states, in the units of motion_size().
+template <class Scalar, int Modes>
+Scalar state_distance(const ModalModel<Scalar, Modes>& model, const ArmState<Scalar, Modes>& a,
+                      const ArmState<Scalar, Modes>& b, const Scalar& duration) {
+  using std::abs;
+  ArmState<Scalar, Modes> difference = a;
+  difference.angle_rate -= b.angle_rate;
+  difference.deflection -= b.deflection;
+  difference.deflection_rate -= b.deflection_rate;
+  return std::max(Scalar(abs(a.angle - b.angle)), motion_size(model, difference, duration));
+}
+
+/// When T is short against the modes' periods the pinned angle theta = prod f_i(D)^m y_d swings far beyond the
+/// move, and when a state-to-state T is long the boundary derivatives (omega_i T)^k of eq. (10) make y_d huge: either
+/// way the end values (where the arm must be as asked) drown in rounding, in the tabulated states or in the torque.
+/// Refuse a plan whose states start or end, or whose torque (integrated exactly from the initial state) ends, more
+/// than 1e-6 of the move from the states asked for (README, Numerical limits).
+template <class Scalar, int Modes>
+void check_end_states(const ModalModel<Scalar, Modes>& model, const Plan<Scalar, Modes>& plan,
+                      const ArmState<Scalar, Modes>& initial, const ArmState<Scalar, Modes>& final_state,
+                      int degree) {
+  using std::abs;
+  const Scalar T = plan.duration();
+  const Scalar move = std::max({state_distance(model, initial, final_state, T), motion_size(model, initial, T),
+                                motion_size(model, final_state, T)});
+  // (plus a few ulps of the angles themselves, for a zero-length move)
+  const Scalar angles = std::max(Scalar(abs(initial.angle)), Scalar(abs(final_state.angle)));
+  const Scalar tolerance = Scalar(1e-6) * move + 64 * std::numeric_limits<Scalar>::epsilon() * angles;
+  // The integration needs no more than 1e-3 of the tolerance, in delta units (the largest gain is the strictest).
+  const Scalar accuracy = model.modes() > 0 ? Scalar(1e-3) * tolerance / model.input_gains().cwiseAbs().maxCoeff()
+                                            : Scalar(0);
+  const Scalar start_error = state_distance(model, plan.initial_state(), initial, T);
+  Scalar end_error = state_distance(model, plan.final_state(), final_state, T);
+  // The tabulated states first: they are cheap, and a plan they refuse need not be integrated.
+  if (start_error <= tolerance && end_error <= tolerance)
+    end_error = std::max(end_error,
+                         state_distance(model, plan.response_to_torque(initial, accuracy), final_state, T));
+  if (!(start_error <= tolerance && end_error <= tolerance))
+    throw NumericalLimit("the plan cannot be computed accurately in this scalar type (duration = " +
+                         format_value(T) + " s, degree = " + std::to_string(degree) + "): it would " +
+                         (start_error <= tolerance ? "end " : "start ") +
+                         format_value(static_cast<double>(std::max(start_error, end_error))) +
+                         " rad (joint-angle units) from the state asked for; choose a longer duration (a shorter "
+                         "one for a state-to-state transfer from a vibrating state), a lower degree or robust "
+                         "order, or fewer modes");
+}
+
 }  // namespace detail
 
 /// The paper's rest-to-rest plan: y_d(t) = theta_i + (theta_f - theta_i) s(t / T) with the symmetric polynomial s.
-/// @throws InvalidInput for a bad duration, angle, degree or robust order; NumericalLimit when the plan overflows.
+/// @throws InvalidInput for a bad duration, angle, degree or robust order; NumericalLimit when the plan overflows or
+///         its states or its torque miss the rest states by more than 1e-6 of the move (README, Numerical limits).
 template <class Scalar, int Modes>
 Plan<Scalar, Modes> plan_rest_to_rest(const ModalModel<Scalar, Modes>& model, const RestToRest<Scalar>& move,
                                       const ProfileOptions& options = {}) {
@@ -557,41 +666,12 @@ Plan<Scalar, Modes> plan_rest_to_rest(const ModalModel<Scalar, Modes>& model, co
     for (Eigen::Index k = 1; k < out.size(); ++k) out(k) = travel * shape.derivative(static_cast<int>(k), x);
   };
   Plan<Scalar, Modes> plan(model, move.duration, profile, options.robust_order);
-  // When T is short against the modes' periods the pinned angle theta = prod f_i(D)^m y_d swings far beyond the
-  // move and its end values (where the arm comes to rest) drown in rounding: refuse a plan that does not start and
-  // end at the angles asked for to 1e-6 of the move (README, Numerical limits)
-  using std::abs;
-  const Scalar end_error = std::max(Scalar(abs(plan.initial_state().angle - move.initial_angle)),
-                                    Scalar(abs(plan.final_state().angle - move.final_angle)));
-  // (plus a few ulps of the angles themselves, for a zero-length move)
-  const Scalar angles = std::max(Scalar(abs(move.initial_angle)), Scalar(abs(move.final_angle)));
-  if (end_error > Scalar(1e-6) * abs(travel) + 64 * std::numeric_limits<Scalar>::epsilon() * angles)
-    throw NumericalLimit("the plan cannot be computed accurately in this scalar type (duration = " +
-                         detail::format_value(move.duration) + " s, degree = " + std::to_string(degree) +
-                         "): it would end " + detail::format_value(static_cast<double>(end_error)) +
-                         " rad from the angle asked for; choose a longer duration, a lower degree or robust order, "
-                         "or fewer modes");
+  detail::check_end_states(model, plan, ArmState<Scalar, Modes>::rest(move.initial_angle, model.modes()),
+                           ArmState<Scalar, Modes>::rest(move.final_angle, model.modes()), degree);
   return plan;
 }
 
 namespace detail {
-
-template <class Scalar, int Modes>
-void validate_state(const ArmState<Scalar, Modes>& state, int modes, const std::string& name) {
-  require(boost::math::isfinite(state.angle), name + ".angle", state.angle, "a finite angle [rad]");
-  require(boost::math::isfinite(state.angle_rate), name + ".angle_rate", state.angle_rate, "a finite rate [rad/s]");
-  const std::string one_per_mode = std::to_string(modes) + " (one per mode)";
-  if (state.deflection.size() != modes) throw_size(name + ".deflection", state.deflection.size(), one_per_mode);
-  if (state.deflection_rate.size() != modes)
-    throw_size(name + ".deflection_rate", state.deflection_rate.size(), one_per_mode);
-  for (int i = 0; i < modes; ++i) {
-    const std::string index = "[" + std::to_string(i + 1) + "]";
-    require(boost::math::isfinite(state.deflection(i)), name + ".deflection" + index, state.deflection(i),
-            "a finite value");
-    require(boost::math::isfinite(state.deflection_rate(i)), name + ".deflection_rate" + index,
-            state.deflection_rate(i), "a finite value");
-  }
-}
 
 /// d^k y / dx^k (x = t / T), k = 0..count-1, for a state: eq. (10) in the form y^(k) = C A^k x, where C is the
 /// design output row (eq. (6) or (14)) and A the state matrix of eqs. (2)-(3); maximum relative degree makes the
@@ -627,7 +707,8 @@ Eigen::Matrix<Scalar, Eigen::Dynamic, 1> output_derivatives(const ModalModel<Sca
 /// A state-to-state transfer in time `duration` (Sect. III): both states are mapped to the boundary values of y and
 /// its first 2 n_e + 1 derivatives (eq. (10)); the profile is the rest-to-rest polynomial between the two output
 /// values plus the Hermite polynomial that carries the remaining derivatives (higher ones zero up to (degree-1)/2).
-/// @throws InvalidInput for a bad state, duration, degree, or a robust order other than 1.
+/// @throws InvalidInput for a bad state, duration, degree, or a robust order other than 1; NumericalLimit when the
+/// plan overflows or misses either state by more than 1e-6 of the transfer.
 template <class Scalar, int Modes>
 Plan<Scalar, Modes> plan_state_to_state(const ModalModel<Scalar, Modes>& model,
                                         const ArmState<Scalar, Modes>& initial,
@@ -661,7 +742,9 @@ Plan<Scalar, Modes> plan_state_to_state(const ModalModel<Scalar, Modes>& model,
     }
     out(0) += first;
   };
-  return Plan<Scalar, Modes>(model, duration, profile, 1);
+  Plan<Scalar, Modes> plan(model, duration, profile, 1);
+  detail::check_end_states(model, plan, initial, final_state, degree);
+  return plan;
 }
 
 }  // namespace flexarm

@@ -266,7 +266,7 @@ TEST_CASE("the rest of the README's bad-input table: state-to-state, simulate an
   // Where double cannot carry the computation (README, Numerical limits): exit 1, no output.
   std::vector<BadCase> limits = {
       {{"plan", "--time", "1e-40"}, 1, {"the plan overflows", "duration = 1e-40"}},
-      {{"plan", "--time", "1e-3"}, 1, {"cannot be computed accurately", "duration = 0.001", "from the angle asked for"}},
+      {{"plan", "--time", "1e-3"}, 1, {"cannot be computed accurately", "duration = 0.001", "from the state asked for"}},
       {{"plan", "--total-inertia", "0.4", "--frequencies-hz", "4,4.00000000001", "--input-gains", "5,10"}, 1,
        {"too close", "frequencies[1] = "}},
       // Found by fuzzing: valid but extreme arm data once made the root scan loop forever. From a flag: exit 2.

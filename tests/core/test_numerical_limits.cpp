@@ -7,6 +7,8 @@
 #include <flexarm/flexarm.hpp>
 #include <flexarm/planner.hpp>
 
+#include "modal_response.hpp"
+
 using Catch::Matchers::Contains;
 using flexarm::ModalModel;
 using flexarm::NumericalLimit;
@@ -69,22 +71,75 @@ TEST_CASE("a duration too short for double: NumericalLimit; just above the limit
   CHECK_THROWS_WITH(flexarm::plan_rest_to_rest(model, flexarm::RestToRest<double>{0, quarter_turn, 3e-35}),
                     Contains("overflows") && Contains("duration = 3e-35"));
   // Short: every number is finite, but the pinned angle swings to ~1e13 times the move (T = 1 ms) and the end
-  // angle drowns in rounding. Measured limit: 3.0e-3 s (f_1 T = 0.012).
+  // state drowns in rounding, first in the torque's response. Measured limit: 1.64e-2 s (f_1 T = 0.066); the end
+  // errors grow about as T^-7, so the accepted plan below (T = 2.5e-2) ends some 20 times inside the 1e-6 bound.
   CHECK_THROWS_AS(flexarm::plan_rest_to_rest(model, flexarm::RestToRest<double>{0, quarter_turn, 1e-3}), NumericalLimit);
   CHECK_THROWS_WITH(flexarm::plan_rest_to_rest(model, flexarm::RestToRest<double>{0, quarter_turn, 1e-3}),
-                    Contains("cannot be computed accurately") && Contains("rad from the angle asked for"));
-  const auto plan = flexarm::plan_rest_to_rest(model, flexarm::RestToRest<double>{0, quarter_turn, 1e-2});
+                    Contains("cannot be computed accurately") && Contains("from the state asked for"));
+  const auto plan = flexarm::plan_rest_to_rest(model, flexarm::RestToRest<double>{0, quarter_turn, 2.5e-2});
   CHECK(std::isfinite(plan.peak_torque()));
   const double peak_deflection = sampled_peak(plan, [](const flexarm::PlanSample<double>& s) { return s.deflection(0); });
   const double peak_rate = sampled_peak(plan, [](const flexarm::PlanSample<double>& s) { return s.deflection_rate(0); });
   CHECK(std::abs(plan.final_state().deflection(0)) <= 1e-12 * peak_deflection);
   CHECK(std::abs(plan.final_state().deflection_rate(0)) <= 1e-12 * peak_rate);
   CHECK(std::abs(plan.final_state().angle - quarter_turn) <= 1e-6 * quarter_turn);
-  // The robust plans reach the limit much sooner: n_e = 10, m = 3 (degree 127) at about 0.27 s.
+  // The robust plans reach the limit much sooner: n_e = 10, m = 3 (degree 127) at 0.48 s (errors about T^-23).
   const auto ten = ModalModel<double>::from_arm(flexarm::paper_arm<double>(), 10);
   CHECK_THROWS_AS(flexarm::plan_rest_to_rest(ten, flexarm::RestToRest<double>{0, quarter_turn, 0.1}, {0, 3}),
                   NumericalLimit);
-  CHECK_NOTHROW(flexarm::plan_rest_to_rest(ten, flexarm::RestToRest<double>{0, quarter_turn, 0.5}, {0, 3}));
+  CHECK_NOTHROW(flexarm::plan_rest_to_rest(ten, flexarm::RestToRest<double>{0, quarter_turn, 0.6}, {0, 3}));
+}
+
+namespace {
+/// A deflected, moving state of n modes: theta' = 0.4 rad/s, delta_i = 2e-3 / (1 + i^2), delta_i' = 0.05 / (1 + i).
+flexarm::ArmState<double> vibrating_state(int n) {
+  auto state = flexarm::ArmState<double>::rest(0.1, n);
+  state.angle_rate = 0.4;
+  for (int i = 0; i < n; ++i) {
+    state.deflection(i) = 2e-3 / (1 + i * i);
+    state.deflection_rate(i) = 0.05 / (1 + i);
+  }
+  return state;
+}
+}  // namespace
+
+TEST_CASE("state-to-state: NumericalLimit outside the window of T where the end states are accurate", "[limits]") {
+  // Six modes, from a vibrating state to rest 1.1 rad away. Too short, theta swings far beyond the move (as for
+  // rest-to-rest); too long, the boundary derivatives (omega_i T)^k of eq. (10) make y_d and the torque huge and
+  // the end states drown in rounding. Measured window: 0.063 s to 0.74 s.
+  const int n = 6;
+  const auto model = ModalModel<double>::from_arm(flexarm::paper_arm<double>(), n);
+  const auto initial = vibrating_state(n);
+  const auto target = flexarm::ArmState<double>::rest(1.2, n);
+  for (const double too_far : {0.03, 2.0}) {
+    CHECK_THROWS_AS(flexarm::plan_state_to_state(model, initial, target, too_far), NumericalLimit);
+    CHECK_THROWS_WITH(flexarm::plan_state_to_state(model, initial, target, too_far),
+                      Contains("cannot be computed accurately") && Contains("from the state asked for"));
+  }
+  // Inside the window: the plan ends at rest, confirmed without the plan's states or its own integration by the
+  // tests' Duhamel quadrature of its torque from the initial state. Bound: the guard's, 1e-6 of the transfer
+  // (1.1 rad) in joint-angle units.
+  const double T = 0.2;
+  const auto plan = flexarm::plan_state_to_state(model, initial, target, T);
+  CHECK(std::abs(plan.final_state().angle - target.angle) <= 1e-6 * 1.1);
+  for (int i = 0; i < n; ++i) {
+    const auto end = flexarm::testing::mode_response<double>(
+        [&](double t) { return plan.torque(t); }, model.frequencies()(i), 0.0, model.input_gains()(i), T,
+        initial.deflection(i), initial.deflection_rate(i), 800);
+    CHECK(std::abs(model.input_gains()(i) * end.deflection) <= 1e-6 * 1.1);
+    CHECK(std::abs(model.input_gains()(i) * end.deflection_rate) * T <= 1e-6 * 1.1);
+  }
+}
+
+TEST_CASE("the guard integrates the torque: tabulated states at rest do not suffice", "[limits]") {
+  // Ten modes at T = 0.2 s: the plan's own states end within 4e-12 rad of the target, but its torque (3e-10 of
+  // its peak off, from the Hermite part of y_d) would leave 5.5e-4 rad of vibration (Duhamel, in the tests'
+  // quadrature): refused.
+  const int n = 10;
+  const auto model = ModalModel<double>::from_arm(flexarm::paper_arm<double>(), n);
+  CHECK_THROWS_WITH(
+      flexarm::plan_state_to_state(model, vibrating_state(n), flexarm::ArmState<double>::rest(1.2, n), 0.2),
+      Contains("cannot be computed accurately") && Contains("it would end"));
 }
 
 TEST_CASE("arm data whose dimensionless ratios overflow: NumericalLimit, not an endless root scan", "[limits]") {

@@ -1,0 +1,188 @@
+/// @file
+/// The exact response of the modal model (eqs. (2)-(3), with modal damping) to a torque given piece by piece as
+/// Chebyshev series: the independent check that a plan's torque, and not only its tabulated states, ends the move
+/// in the state asked for. Each piece is integrated in closed form (rigid motion) or by the better conditioned of
+/// two exact methods (each mode): the polynomial particular solution when the mode oscillates fast over the piece,
+/// composite Gauss-Legendre quadrature of Duhamel's integral when it does not.
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <boost/math/quadrature/gauss.hpp>
+#include <boost/math/special_functions/chebyshev.hpp>
+#include <cmath>
+#include <limits>
+
+namespace flexarm::detail {
+
+/// delta and delta' of one mode.
+template <class Scalar>
+struct OscillatorState {
+  Scalar deflection{0};
+  Scalar rate{0};
+};
+
+/// Free motion of delta'' + 2 zeta omega delta' + omega^2 delta = 0 over a time h (0 <= zeta < 1).
+template <class Scalar>
+OscillatorState<Scalar> free_motion(const Scalar& omega, const Scalar& zeta, const OscillatorState<Scalar>& x,
+                                    const Scalar& h) {
+  using std::cos;
+  using std::exp;
+  using std::sin;
+  using std::sqrt;
+  const Scalar damped = omega * sqrt(1 - zeta * zeta), decay = zeta * omega;
+  const Scalar envelope = exp(-decay * h), c = cos(damped * h), s = sin(damped * h) / damped;
+  return {envelope * (x.deflection * c + (x.rate + decay * x.deflection) * s),
+          envelope * (x.rate * c - (decay * x.rate + omega * omega * x.deflection) * s)};
+}
+
+/// Replaces the first `size` Chebyshev coefficients (Boost's c_0/2 convention) by those of the derivative in u,
+/// in place: c'_(k-1) = c'_(k+1) + 2 k c_k (the last one becomes zero).
+template <class Scalar>
+void differentiate_chebyshev(Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& c, Eigen::Index size) {
+  Scalar above(0), current(0);  // c'_(k+1), c'_k
+  for (Eigen::Index k = size - 1; k >= 1; --k) {
+    const Scalar below = above + 2 * Scalar(k) * c(k);  // c'_(k-1)
+    c(k) = current;
+    above = current;
+    current = below;
+  }
+  c(0) = current;
+}
+
+/// sum' c_k T_k(1) and sum' c_k T_k(-1) over the first `size` coefficients.
+template <class Scalar>
+void chebyshev_ends(const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& c, Eigen::Index size, Scalar& at_right,
+                    Scalar& at_left) {
+  at_right = at_left = c(0) / 2;
+  for (Eigen::Index k = 1; k < size; ++k) {
+    at_right += c(k);
+    at_left += k % 2 == 0 ? c(k) : Scalar(-c(k));
+  }
+}
+
+/// One mode over one piece of width `width` under tau(u) = sum' c_k T_k(u), u = 2 (t - t_0) / width - 1:
+/// delta = delta_p + (free motion of what remains), delta_p = g / omega^2 sum_j beta_j tau^(j) / omega^j with
+/// 1 / (1 + 2 zeta s + s^2) = sum_j beta_j s^j (beta_j = -2 zeta beta_(j-1) - beta_(j-2)). Exact for a polynomial;
+/// its rounding is eps times the largest term, returned in `rounding`.
+template <class Scalar>
+OscillatorState<Scalar> particular_solution_step(const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& c,
+                                                 const Scalar& omega, const Scalar& zeta, const Scalar& gain,
+                                                 const OscillatorState<Scalar>& start, const Scalar& width,
+                                                 Scalar& rounding) {
+  using std::abs;
+  using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+  // current = (2 / (width omega))^j d^j tau / du^j = tau^(j) / omega^j in t: scaled as it goes, so that high
+  // derivatives of a high degree neither overflow nor meet an underflowed scale.
+  Vector current = c;
+  const Scalar step = 2 / (width * omega);
+  const Scalar eps = std::numeric_limits<Scalar>::epsilon();
+  Scalar beta_before(0), beta(1);
+  Scalar at_right, at_left, rate_right, rate_left;
+  Eigen::Index size = c.size();
+  chebyshev_ends(current, size, at_right, at_left);
+  OscillatorState<Scalar> left, right;  // delta_p and delta_p' / omega at both ends, without g / omega^2
+  Scalar largest(0);
+  for (Eigen::Index j = 0; j < c.size(); ++j) {
+    differentiate_chebyshev(current, size);
+    --size;  // one degree less
+    current.head(size) *= step;
+    chebyshev_ends(current, std::max<Eigen::Index>(size, 1), rate_right, rate_left);
+    left.deflection += beta * at_left;
+    right.deflection += beta * at_right;
+    left.rate += beta * rate_left;
+    right.rate += beta * rate_right;
+    largest = std::max({largest, Scalar(abs(beta * at_left)), Scalar(abs(beta * at_right)),
+                        Scalar(abs(beta * rate_left)), Scalar(abs(beta * rate_right))});
+    const Scalar beta_after = -2 * zeta * beta - beta_before;
+    beta_before = beta;
+    beta = beta_after;
+    at_right = rate_right;
+    at_left = rate_left;
+    if (size == 0) break;
+    // Each derivative's sum |c_k| is at most size^2 step times the last one, and |beta_j| <= j + 1: once that
+    // ratio is below 1/2, the terms still to come add at most 2 (degree + 1) sum |c_k|.
+    const Scalar remaining = current.head(size).cwiseAbs().sum();
+    if (Scalar(size * size) * step <= Scalar(0.5) && 2 * Scalar(c.size()) * remaining <= eps * largest) break;
+  }
+  left.rate *= omega;
+  right.rate *= omega;
+  const Scalar k = gain / (omega * omega);
+  const OscillatorState<Scalar> homogeneous =
+      free_motion(omega, zeta, {start.deflection - k * left.deflection, start.rate - k * left.rate}, width);
+  rounding = 8 * eps * abs(k) * largest * Scalar(c.size());
+  return {k * right.deflection + homogeneous.deflection, k * right.rate + homogeneous.rate};
+}
+
+/// The same by Duhamel's integral, with the 20-point Gauss-Legendre rule on panels of at most 2 rad of the mode's
+/// phase and 1/12 of the degree (exact to rounding for the polynomial times the impulse response).
+template <class Scalar>
+OscillatorState<Scalar> quadrature_step(const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& c, const Scalar& omega,
+                                        const Scalar& zeta, const Scalar& gain, const OscillatorState<Scalar>& start,
+                                        const Scalar& width) {
+  using std::ceil;
+  using std::cos;
+  using std::exp;
+  using std::sin;
+  using std::sqrt;
+  using Rule = boost::math::quadrature::gauss<Scalar, 20>;  // even: the nodes come in pairs +-x_j
+  const Scalar damped = omega * sqrt(1 - zeta * zeta), decay = zeta * omega;
+  const auto degree = static_cast<int>(c.size()) - 1;
+  const int panels = degree / 12 + 1 + static_cast<int>(ceil(omega * width / 2));
+  const Scalar panel_width = width / panels;
+  Scalar deflection(0), rate(0);
+  for (int p = 0; p < panels; ++p) {
+    const Scalar middle = panel_width * (Scalar(p) + Scalar(0.5)), half = panel_width / 2;
+    for (std::size_t j = 0; j < Rule::abscissa().size(); ++j) {
+      const Scalar offset = half * Rule::abscissa()[j];
+      for (const Scalar& t : {Scalar(middle - offset), Scalar(middle + offset)}) {
+        const Scalar h = width - t;
+        const Scalar weighted_torque = half * Rule::weights()[j] *
+                                       boost::math::chebyshev_clenshaw_recurrence(
+                                           c.data(), static_cast<std::size_t>(c.size()), Scalar(2 * t / width - 1));
+        const Scalar envelope = exp(-decay * h), s = sin(damped * h) / damped;
+        deflection += envelope * s * weighted_torque;
+        rate += envelope * (cos(damped * h) - decay * s) * weighted_torque;
+      }
+    }
+  }
+  const OscillatorState<Scalar> free = free_motion(omega, zeta, start, width);
+  return {free.deflection + gain * deflection, free.rate + gain * rate};
+}
+
+/// One mode over one piece: the particular solution when its rounding is below `accuracy` (or, for accuracy 0,
+/// below the quadrature's own), which holds for a mode fast against the piece and the torque's degree; the
+/// quadrature otherwise.
+template <class Scalar>
+OscillatorState<Scalar> oscillator_step(const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& c, const Scalar& omega,
+                                        const Scalar& zeta, const Scalar& gain, const OscillatorState<Scalar>& start,
+                                        const Scalar& width, const Scalar& accuracy) {
+  using std::abs;
+  Scalar rounding;
+  const OscillatorState<Scalar> fast = particular_solution_step(c, omega, zeta, gain, start, width, rounding);
+  // The quadrature's rounding: eps times |g| times the integral of |tau| |h| <= width sum |c_k| / omega.
+  const Scalar quadrature_rounding =
+      16 * std::numeric_limits<Scalar>::epsilon() * abs(gain) * width * c.cwiseAbs().sum() / omega;
+  using boost::math::isfinite;
+  if (isfinite(fast.deflection) && isfinite(fast.rate) && rounding <= std::max(accuracy, quadrature_rounding))
+    return fast;
+  return quadrature_step(c, omega, zeta, gain, start, width);
+}
+
+/// The rigid motion J theta'' = tau (eq. (2)) over one piece, in closed form: int T_k = 2 / (1 - k^2) (k even)
+/// and int u T_k = (int T_(k+1) + int T_(k-1)) / 2.
+template <class Scalar>
+void rigid_step(const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& c, const Scalar& inertia, const Scalar& width,
+                Scalar& angle, Scalar& angle_rate) {
+  auto moment = [](Eigen::Index k) { return k % 2 == 1 ? Scalar(0) : Scalar(2) / Scalar(1 - k * k); };
+  Scalar impulse = c(0) / 2 * moment(0), lever = c(0) / 2 * moment(0);  // int tau du, int (1 - u) tau du
+  for (Eigen::Index k = 1; k < c.size(); ++k) {
+    impulse += c(k) * moment(k);
+    lever += c(k) * (moment(k) - (moment(k + 1) + moment(k - 1)) / 2);
+  }
+  const Scalar half = width / 2;
+  angle += angle_rate * width + half * half * lever / inertia;
+  angle_rate += half * impulse / inertia;
+}
+
+}  // namespace flexarm::detail
