@@ -187,26 +187,38 @@ class Plan {
   const State& final_state() const noexcept { return final_; }
   /// The state at T of the modal model driven from `initial` by this plan's torque alone: eqs. (2)-(3) integrated
   /// exactly piece by piece (torque_response.hpp), independently of the tabulated states. `accuracy` (in each
-  /// delta_i's units; 0: as accurate as double allows) lets the cheaper method do where it is enough. Allocates.
-  State response_to_torque(const State& initial, const Scalar& accuracy = Scalar(0)) const {
+  /// delta_i's units; 0: as accurate as double allows) lets the cheaper method do where it is enough; `error`, if
+  /// given, gets the rounding that neither method could keep to its own accuracy (a mode whose phase over a piece
+  /// is beyond the quadrature and whose particular solution is ill-conditioned; usually 0), in joint-angle units.
+  /// Allocates.
+  State response_to_torque(const State& initial, const Scalar& accuracy = Scalar(0),
+                           Scalar* error = nullptr) const {
+    using std::abs;
     const int n = model_.modes();
     detail::validate_state(initial, n, "initial");
     State state = initial;
     const Eigen::Index width = degree_ + 1;
+    Scalar rounding_sum(0);
     for (int piece = 0; piece < pieces(); ++piece) {
       const Eigen::Matrix<Scalar, Eigen::Dynamic, 1> c = torque_coefficients_.segment(piece * width, width);
       const auto left = static_cast<std::size_t>(piece);
       const Scalar length = breakpoints_[left + 1] - breakpoints_[left];
       detail::rigid_step(c, model_.total_inertia(), length, state.angle, state.angle_rate);
+      Scalar worst(0);
       for (int i = 0; i < n; ++i) {
-        const auto next = detail::oscillator_step<Scalar>(c, model_.frequencies()(i), model_.damping()(i),
-                                                          model_.input_gains()(i),
+        const Scalar omega = model_.frequencies()(i), gain = model_.input_gains()(i);
+        Scalar unvouched;
+        const auto next = detail::oscillator_step<Scalar>(c, omega, model_.damping()(i), gain,
                                                           {state.deflection(i), state.deflection_rate(i)}, length,
-                                                          Scalar(accuracy));
+                                                          accuracy, unvouched);
         state.deflection(i) = next.deflection;
         state.deflection_rate(i) = next.rate;
+        if (unvouched > 0)
+          worst = std::max(worst, Scalar(abs(gain) * unvouched * std::max(Scalar(1), Scalar(omega * duration_))));
       }
+      rounding_sum += worst;  // a piece's rounding is carried, not damped, by the pieces after it
     }
+    if (error) *error = rounding_sum;
     return state;
   }
 
@@ -632,9 +644,11 @@ void check_end_states(const ModalModel<Scalar, Modes>& model, const Plan<Scalar,
   const Scalar start_error = state_distance(model, plan.initial_state(), initial, T);
   Scalar end_error = state_distance(model, plan.final_state(), final_state, T);
   // The tabulated states first: they are cheap, and a plan they refuse need not be integrated.
-  if (start_error <= tolerance && end_error <= tolerance)
-    end_error = std::max(end_error,
-                         state_distance(model, plan.response_to_torque(initial, accuracy), final_state, T));
+  if (start_error <= tolerance && end_error <= tolerance) {
+    Scalar unvouched(0);  // what the integration cannot vouch for counts against the plan
+    const ArmState<Scalar, Modes> reached = plan.response_to_torque(initial, accuracy, &unvouched);
+    end_error = std::max(end_error, Scalar(state_distance(model, reached, final_state, T) + unvouched));
+  }
   if (!(start_error <= tolerance && end_error <= tolerance))
     throw NumericalLimit("the plan cannot be computed accurately in this scalar type (duration = " +
                          format_value(T) + " s, degree = " + std::to_string(degree) + "): it would " +

@@ -150,23 +150,31 @@ OscillatorState<Scalar> quadrature_step(const Eigen::Matrix<Scalar, Eigen::Dynam
   return {free.deflection + gain * deflection, free.rate + gain * rate};
 }
 
+/// The most phase (omega times the piece's width) the quadrature integrates: 1e4 panels.
+constexpr double kMaxQuadraturePhase = 2e4;
+
 /// One mode over one piece: the particular solution when its rounding is below `accuracy` (or, for accuracy 0,
 /// below the quadrature's own), which holds for a mode fast against the piece and the torque's degree; the
-/// quadrature otherwise.
+/// quadrature otherwise, unless it would be too long. `unvouched` gets 0 when the chosen method is exact to rounding
+/// here; else the particular solution's rounding estimate (in delta; delta' takes omega times it), or infinity when
+/// neither method gives a finite answer.
 template <class Scalar>
 OscillatorState<Scalar> oscillator_step(const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& c, const Scalar& omega,
                                         const Scalar& zeta, const Scalar& gain, const OscillatorState<Scalar>& start,
-                                        const Scalar& width, const Scalar& accuracy) {
+                                        const Scalar& width, const Scalar& accuracy, Scalar& unvouched) {
   using std::abs;
+  using boost::math::isfinite;
   Scalar rounding;
   const OscillatorState<Scalar> fast = particular_solution_step(c, omega, zeta, gain, start, width, rounding);
   // The quadrature's rounding: eps times |g| times the integral of |tau| |h| <= width sum |c_k| / omega.
   const Scalar quadrature_rounding =
       16 * std::numeric_limits<Scalar>::epsilon() * abs(gain) * width * c.cwiseAbs().sum() / omega;
-  using boost::math::isfinite;
-  if (isfinite(fast.deflection) && isfinite(fast.rate) && rounding <= std::max(accuracy, quadrature_rounding))
-    return fast;
-  return quadrature_step(c, omega, zeta, gain, start, width);
+  const bool fast_is_finite = isfinite(fast.deflection) && isfinite(fast.rate);
+  unvouched = Scalar(0);
+  if (fast_is_finite && rounding <= std::max(accuracy, quadrature_rounding)) return fast;
+  if (omega * width <= Scalar(kMaxQuadraturePhase)) return quadrature_step(c, omega, zeta, gain, start, width);
+  unvouched = fast_is_finite ? rounding : std::numeric_limits<Scalar>::infinity();
+  return fast;
 }
 
 /// The rigid motion J theta'' = tau (eq. (2)) over one piece, in closed form: int T_k = 2 / (1 - k^2) (k even)

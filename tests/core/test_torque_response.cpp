@@ -104,7 +104,9 @@ TEST_CASE("the two methods agree where both are accurate; the quadrature takes o
       flexarm::detail::particular_solution_step<double>(torque, 0.5, 0.0, 10.0, {0, 0}, 2.0, rounding);
   CHECK(!(rounding < 1e-12));
   (void)unstable;
-  const auto chosen = flexarm::detail::oscillator_step<double>(torque, 0.5, 0.0, 10.0, {0, 0}, 2.0, 0.0);
+  double unvouched = 1;
+  const auto chosen = flexarm::detail::oscillator_step<double>(torque, 0.5, 0.0, 10.0, {0, 0}, 2.0, 0.0, unvouched);
+  CHECK(unvouched == 0);
   const auto reference = flexarm::testing::mode_response<long double>(
       [&](long double t) { return static_cast<long double>(plan.torque(static_cast<double>(t))); }, 0.5L, 0.0L,
       10.0L, 2.0L);
@@ -135,6 +137,17 @@ TEST_CASE("piece by piece: a bang-coast-bang plan (three pieces) and a damped st
   CHECK(end.angle_rate == Approx(0).margin(1e-11));
   CHECK(end.deflection.cwiseAbs().maxCoeff() < 1e-12);
   CHECK(end.deflection_rate.cwiseAbs().maxCoeff() < 1e-11);
+}
+
+TEST_CASE("a mode too fast to integrate by quadrature, with a torque the particular solution overflows on: "
+          "unvouched, not a panel count out of range", "[torque_response]") {
+  // Found by fuzz_planner: omega T = 4.7e190 with the particular solution not finite once sent the quadrature a
+  // panel count beyond int. Now the quadrature takes at most detail::kMaxQuadraturePhase of phase, and beyond it
+  // the step says the response cannot be vouched for (the planners then refuse the plan).
+  const Vector huge = Vector::Constant(40, 1e307);
+  double unvouched = 0;
+  flexarm::detail::oscillator_step<double>(huge, 1e190, 0.0, 1.0, {0, 0}, 2.0, 0.0, unvouched);
+  CHECK(std::isinf(unvouched));
 }
 
 TEST_CASE("response_to_torque validates the initial state", "[torque_response]") {
