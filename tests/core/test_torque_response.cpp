@@ -113,11 +113,11 @@ TEST_CASE("the two methods agree where both are accurate; the quadrature takes o
   CHECK(chosen.deflection == Approx(static_cast<double>(reference.deflection)).epsilon(1e-12));
 }
 
-TEST_CASE("piece by piece: a bang-coast-bang plan (three pieces) and a damped state-to-state plan end as planned",
+TEST_CASE("piece by piece: a bang-coast-bang plan (five pieces) and a damped state-to-state plan end as planned",
           "[torque_response]") {
   const auto& model = paper_model();
   const auto bang = flexarm::plan_bang_coast_bang(model, flexarm::RestToRest<double>{0, kQuarterTurn, 2.0});
-  REQUIRE(bang.pieces() > 1);
+  REQUIRE(bang.pieces() == 5);
   const auto reached = bang.response_to_torque(bang.initial_state());
   // 1e-12 rad: the rest state, against a move of 1.6 rad and modal responses of 1e-3 during it.
   CHECK(reached.angle == Approx(kQuarterTurn).epsilon(0).margin(1e-12));
