@@ -189,11 +189,10 @@ Plan<Scalar, Modes> plan_bang_coast_bang(const ModalModel<Scalar, Modes>& model,
                   std::to_string(lowest) + " (2 m n_e, for a continuous torque) to " +
                       std::to_string((kMaxCoefficients - 4) / 2));
   const BangCoastBangProfile<Scalar> shape(Scalar(options.transition), Scalar(options.coast), r);
-  Plan<Scalar, Modes> plan(model, move.duration,
-                           shape.shape(move.initial_angle, move.final_angle - move.initial_angle), m);
-  detail::check_end_states(model, plan, ArmState<Scalar, Modes>::rest(move.initial_angle, n),
-                           ArmState<Scalar, Modes>::rest(move.final_angle, n), plan.degree());
-  return plan;
+  return Plan<Scalar, Modes>(model, move.duration,
+                             shape.shape(move.initial_angle, move.final_angle - move.initial_angle), m,
+                             ArmState<Scalar, Modes>::rest(move.initial_angle, n),
+                             ArmState<Scalar, Modes>::rest(move.final_angle, n));
 }
 
 }  // namespace flexarm

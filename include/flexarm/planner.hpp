@@ -137,6 +137,70 @@ void validate_state(const ArmState<Scalar, Modes>& state, int modes, const std::
   }
 }
 
+/// The size of a state's motion in joint-angle units [rad]: rates times the duration, deflections through their
+/// weights phi_i'(0) in the clamped angle theta_c (eq. (4)).
+template <class Scalar, int Modes>
+Scalar motion_size(const ModalModel<Scalar, Modes>& model, const ArmState<Scalar, Modes>& state,
+                   const Scalar& duration) {
+  using std::abs;
+  const auto& gains = model.input_gains();
+  Scalar size = abs(state.angle_rate) * duration;
+  if (model.modes() > 0)
+    size = std::max({size, Scalar(gains.cwiseProduct(state.deflection).cwiseAbs().maxCoeff()),
+                     Scalar(gains.cwiseProduct(state.deflection_rate).cwiseAbs().maxCoeff() * duration)});
+  return size;
+}
+
+/// The largest difference between two states, in the units of motion_size().
+template <class Scalar, int Modes>
+Scalar state_distance(const ModalModel<Scalar, Modes>& model, const ArmState<Scalar, Modes>& a,
+                      const ArmState<Scalar, Modes>& b, const Scalar& duration) {
+  using std::abs;
+  ArmState<Scalar, Modes> difference = a;
+  difference.angle_rate -= b.angle_rate;
+  difference.deflection -= b.deflection;
+  difference.deflection_rate -= b.deflection_rate;
+  return std::max(Scalar(abs(a.angle - b.angle)), motion_size(model, difference, duration));
+}
+
+/// When T is short against the modes' periods the pinned angle theta = prod f_i(D)^m y_d swings far beyond the
+/// move, and when a state-to-state T is long the boundary derivatives (omega_i T)^k of eq. (10) make y_d huge: either
+/// way the end values (where the arm must be as asked) drown in rounding, in the tabulated states or in the torque.
+/// Refuse a plan whose states start or end, or whose torque (integrated exactly from the initial state) ends, more
+/// than 1e-6 of the move from the states asked for (README, Numerical limits).
+/// Called by the Plan constructor, so that no plan escapes it.
+template <class PlanType, class Scalar, int Modes>
+void check_end_states(const ModalModel<Scalar, Modes>& model, const PlanType& plan,
+                      const ArmState<Scalar, Modes>& initial, const ArmState<Scalar, Modes>& final_state) {
+  using std::abs;
+  const int degree = plan.degree();
+  const Scalar T = plan.duration();
+  const Scalar move = std::max({state_distance(model, initial, final_state, T), motion_size(model, initial, T),
+                                motion_size(model, final_state, T)});
+  // (plus a few ulps of the angles themselves, for a zero-length move)
+  const Scalar angles = std::max(Scalar(abs(initial.angle)), Scalar(abs(final_state.angle)));
+  const Scalar tolerance = Scalar(1e-6) * move + 64 * std::numeric_limits<Scalar>::epsilon() * angles;
+  // The integration needs no more than 1e-3 of the tolerance, in delta units (the largest gain is the strictest).
+  const Scalar accuracy = model.modes() > 0 ? Scalar(1e-3) * tolerance / model.input_gains().cwiseAbs().maxCoeff()
+                                            : Scalar(0);
+  const Scalar start_error = state_distance(model, plan.initial_state(), initial, T);
+  Scalar end_error = state_distance(model, plan.final_state(), final_state, T);
+  // The tabulated states first: they are cheap, and a plan they refuse need not be integrated.
+  if (start_error <= tolerance && end_error <= tolerance) {
+    Scalar unvouched(0);  // what the integration cannot vouch for counts against the plan
+    const ArmState<Scalar, Modes> reached = plan.response_to_torque(initial, accuracy, &unvouched);
+    end_error = std::max(end_error, Scalar(state_distance(model, reached, final_state, T) + unvouched));
+  }
+  if (!(start_error <= tolerance && end_error <= tolerance))
+    throw NumericalLimit("the plan cannot be computed accurately in this scalar type (duration = " +
+                         format_value(T) + " s, degree = " + std::to_string(degree) + "): it would " +
+                         (start_error <= tolerance ? "end " : "start ") +
+                         format_value(static_cast<double>(std::max(start_error, end_error))) +
+                         " rad (joint-angle units) from the state asked for; choose a longer duration (a shorter "
+                         "one for a state-to-state transfer from a vibrating state), a lower degree or robust "
+                         "order, or fewer modes");
+}
+
 }  // namespace detail
 
 /// What evaluate() found; outside [0, T] the sample is the boundary state with zero torque.
@@ -158,15 +222,19 @@ class Plan {
   static constexpr int kMaxEvenRows = Modes == Eigen::Dynamic ? 3 + kMaxDynamicModes : 3 + Modes;
   using CoefficientTable = Eigen::Matrix<Scalar, kQuantities, Eigen::Dynamic>;
 
-  /// Builds the plan from any design-output profile; plan_rest_to_rest() and plan_state_to_state() call this.
+  /// The plan of any design-output profile from `initial` to `final_state`; every planner builds its plan here.
   /// The profile must be smooth enough for the inversion: C^(2 m n_e + 2) across its breakpoints.
+  /// Invariant: a Plan exists only if its tabulated states start and end as asked and its torque, integrated
+  /// exactly from `initial`, ends at `final_state`, each within 1e-6 of the move (detail::check_end_states).
+  /// @throws NumericalLimit when the plan overflows the scalar type or misses either state.
   Plan(const ModalModel<Scalar, Modes>& model, const Scalar& duration, const ProfileShape<Scalar>& profile,
-       int robust_order)
+       int robust_order, const State& initial, const State& final_state)
       : model_(model), duration_(duration), degree_(profile.degree), robust_order_(robust_order),
         design_(design_output(model)) {
     tabulate(profile);
     initial_ = boundary_state(Scalar(-1));
     final_ = boundary_state(Scalar(1));
+    detail::check_end_states(model_, *this, initial, final_state);
     peak_torque_ = find_peak_torque();
   }
 
@@ -596,69 +664,6 @@ void validate_move(const ModalModel<Scalar, Modes>& model, const RestToRest<Scal
   require(boost::math::isfinite(move.final_angle), "final_angle", move.final_angle, "a finite angle [rad]");
 }
 
-/// The size of a state's motion in joint-angle units [rad]: rates times the duration, deflections through their
-/// weights phi_i'(0) in the clamped angle theta_c (eq. (4)).
-template <class Scalar, int Modes>
-Scalar motion_size(const ModalModel<Scalar, Modes>& model, const ArmState<Scalar, Modes>& state,
-                   const Scalar& duration) {
-  using std::abs;
-  const auto& gains = model.input_gains();
-  Scalar size = abs(state.angle_rate) * duration;
-  if (model.modes() > 0)
-    size = std::max({size, Scalar(gains.cwiseProduct(state.deflection).cwiseAbs().maxCoeff()),
-                     Scalar(gains.cwiseProduct(state.deflection_rate).cwiseAbs().maxCoeff() * duration)});
-  return size;
-}
-
-/// The largest difference between two states, in the units of motion_size().
-template <class Scalar, int Modes>
-Scalar state_distance(const ModalModel<Scalar, Modes>& model, const ArmState<Scalar, Modes>& a,
-                      const ArmState<Scalar, Modes>& b, const Scalar& duration) {
-  using std::abs;
-  ArmState<Scalar, Modes> difference = a;
-  difference.angle_rate -= b.angle_rate;
-  difference.deflection -= b.deflection;
-  difference.deflection_rate -= b.deflection_rate;
-  return std::max(Scalar(abs(a.angle - b.angle)), motion_size(model, difference, duration));
-}
-
-/// When T is short against the modes' periods the pinned angle theta = prod f_i(D)^m y_d swings far beyond the
-/// move, and when a state-to-state T is long the boundary derivatives (omega_i T)^k of eq. (10) make y_d huge: either
-/// way the end values (where the arm must be as asked) drown in rounding, in the tabulated states or in the torque.
-/// Refuse a plan whose states start or end, or whose torque (integrated exactly from the initial state) ends, more
-/// than 1e-6 of the move from the states asked for (README, Numerical limits).
-template <class Scalar, int Modes>
-void check_end_states(const ModalModel<Scalar, Modes>& model, const Plan<Scalar, Modes>& plan,
-                      const ArmState<Scalar, Modes>& initial, const ArmState<Scalar, Modes>& final_state,
-                      int degree) {
-  using std::abs;
-  const Scalar T = plan.duration();
-  const Scalar move = std::max({state_distance(model, initial, final_state, T), motion_size(model, initial, T),
-                                motion_size(model, final_state, T)});
-  // (plus a few ulps of the angles themselves, for a zero-length move)
-  const Scalar angles = std::max(Scalar(abs(initial.angle)), Scalar(abs(final_state.angle)));
-  const Scalar tolerance = Scalar(1e-6) * move + 64 * std::numeric_limits<Scalar>::epsilon() * angles;
-  // The integration needs no more than 1e-3 of the tolerance, in delta units (the largest gain is the strictest).
-  const Scalar accuracy = model.modes() > 0 ? Scalar(1e-3) * tolerance / model.input_gains().cwiseAbs().maxCoeff()
-                                            : Scalar(0);
-  const Scalar start_error = state_distance(model, plan.initial_state(), initial, T);
-  Scalar end_error = state_distance(model, plan.final_state(), final_state, T);
-  // The tabulated states first: they are cheap, and a plan they refuse need not be integrated.
-  if (start_error <= tolerance && end_error <= tolerance) {
-    Scalar unvouched(0);  // what the integration cannot vouch for counts against the plan
-    const ArmState<Scalar, Modes> reached = plan.response_to_torque(initial, accuracy, &unvouched);
-    end_error = std::max(end_error, Scalar(state_distance(model, reached, final_state, T) + unvouched));
-  }
-  if (!(start_error <= tolerance && end_error <= tolerance))
-    throw NumericalLimit("the plan cannot be computed accurately in this scalar type (duration = " +
-                         format_value(T) + " s, degree = " + std::to_string(degree) + "): it would " +
-                         (start_error <= tolerance ? "end " : "start ") +
-                         format_value(static_cast<double>(std::max(start_error, end_error))) +
-                         " rad (joint-angle units) from the state asked for; choose a longer duration (a shorter "
-                         "one for a state-to-state transfer from a vibrating state), a lower degree or robust "
-                         "order, or fewer modes");
-}
-
 }  // namespace detail
 
 /// The paper's rest-to-rest plan: y_d(t) = theta_i + (theta_f - theta_i) s(t / T) with the symmetric polynomial s.
@@ -679,10 +684,9 @@ Plan<Scalar, Modes> plan_rest_to_rest(const ModalModel<Scalar, Modes>& model, co
     out(0) = start + travel * shape.derivative(0, x);
     for (Eigen::Index k = 1; k < out.size(); ++k) out(k) = travel * shape.derivative(static_cast<int>(k), x);
   };
-  Plan<Scalar, Modes> plan(model, move.duration, profile, options.robust_order);
-  detail::check_end_states(model, plan, ArmState<Scalar, Modes>::rest(move.initial_angle, model.modes()),
-                           ArmState<Scalar, Modes>::rest(move.final_angle, model.modes()), degree);
-  return plan;
+  return Plan<Scalar, Modes>(model, move.duration, profile, options.robust_order,
+                             ArmState<Scalar, Modes>::rest(move.initial_angle, model.modes()),
+                             ArmState<Scalar, Modes>::rest(move.final_angle, model.modes()));
 }
 
 namespace detail {
@@ -756,9 +760,7 @@ Plan<Scalar, Modes> plan_state_to_state(const ModalModel<Scalar, Modes>& model,
     }
     out(0) += first;
   };
-  Plan<Scalar, Modes> plan(model, duration, profile, 1);
-  detail::check_end_states(model, plan, initial, final_state, degree);
-  return plan;
+  return Plan<Scalar, Modes>(model, duration, profile, 1, initial, final_state);
 }
 
 }  // namespace flexarm

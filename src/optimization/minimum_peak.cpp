@@ -369,7 +369,9 @@ Plan<double> plan_from(const ModalModel<double>& model, const RestToRest<double>
   const BSplineBasis<double> basis(degree, family_breakpoints(family));
   const double travel = move.final_angle - move.initial_angle;
   const Eigen::VectorXd points = (move.initial_angle + travel * controls.array()).matrix();
-  return Plan<double>(model, move.duration, spline_profile(basis, points), 1);
+  return Plan<double>(model, move.duration, spline_profile(basis, points), 1,
+                      ArmState<double>::rest(move.initial_angle, model.modes()),
+                      ArmState<double>::rest(move.final_angle, model.modes()));
 }
 
 MinimumPeakResult result_from(const ModalModel<double>& model, const RestToRest<double>& move, const Outcome& outcome,
@@ -543,11 +545,7 @@ MinimumTimeResult minimum_time_plan(const ModalModel<double>& model, double init
   lp.rate_limit = options.rate_limit;
   lp.robustness = options.robustness;
 
-  MinimumTimeResult result{MinimumPeakResult{plan_from(model, RestToRest<double>{initial_angle, final_angle, 1.0},
-                                                       Eigen::VectorXd::Zero(options.family.intervals + degree),
-                                                       degree, options.family),
-                                             0, 0, 0, 0, 0},
-                           0, 0, rigid, 0};
+  int lp_solves = 0;
   // peak(T) in N m, or +inf when the LP is infeasible at T.
   std::optional<Outcome> best;
   double best_T = 0;
@@ -558,7 +556,7 @@ MinimumTimeResult minimum_time_plan(const ModalModel<double>& model, double init
     } catch (const NumericalLimit&) {
       return kUnbounded;  // far too short for the scalar type: infeasible
     }
-    result.lp_solves += outcome.solves;
+    lp_solves += outcome.solves;
     if (!outcome.feasible) return kUnbounded;
     const double peak = J * std::abs(travel) / (T * T) * outcome.bound;
     if (peak <= options.torque_limit && (!best || T < best_T)) {
@@ -603,10 +601,7 @@ MinimumTimeResult minimum_time_plan(const ModalModel<double>& model, double init
       low = middle;
   }
   const RestToRest<double> move{initial_angle, final_angle, best_T};
-  result.best = result_from(model, move, *best, options.family);
-  result.duration = best_T;
-  result.shortest_infeasible = low;
-  return result;
+  return MinimumTimeResult{result_from(model, move, *best, options.family), best_T, low, rigid, lp_solves};
 }
 
 double residual_amplitude(const std::function<double(double)>& torque, double duration, double omega, double gain,

@@ -232,7 +232,8 @@ TEST_CASE("a profile split into pieces gives the same plan as the single polynom
   pieces.derivatives = [&shape](int, const double& x, Eigen::VectorXd& out) {
     for (Eigen::Index k = 0; k < out.size(); ++k) out(k) = kPi / 2 * shape.derivative(static_cast<int>(k), x);
   };
-  const flexarm::Plan<double> split(paper_model(), 2.0, pieces, 1);
+  const auto rest = [](double angle) { return flexarm::ArmState<double>::rest(angle, 3); };
+  const flexarm::Plan<double> split(paper_model(), 2.0, pieces, 1, rest(0.0), rest(kPi / 2));
   CHECK(split.pieces() == 4);
   CHECK(split.peak_torque() == Approx(single.peak_torque()).epsilon(1e-12));
   auto a = single.make_sample(), b = split.make_sample();
@@ -269,7 +270,8 @@ TEST_CASE("the parity-split evaluation of symmetric plans equals the general one
     out(0) = 0.2 + (kPi / 2 - 0.2) * shape.derivative(0, x);
     for (Eigen::Index k = 1; k < out.size(); ++k) out(k) = (kPi / 2 - 0.2) * shape.derivative(static_cast<int>(k), x);
   };
-  const flexarm::Plan<double> general(paper_model(), 2.0, profile, 1);
+  const flexarm::Plan<double> general(paper_model(), 2.0, profile, 1, flexarm::ArmState<double>::rest(0.2, 3),
+                                      flexarm::ArmState<double>::rest(kPi / 2, 3));
   const auto split = flexarm::plan_rest_to_rest(paper_model(), RestToRest<double>{0.2, kPi / 2, 2.0});
   auto a = general.make_sample(), b = split.make_sample();
   for (int k = 0; k <= 400; ++k) {
@@ -288,4 +290,29 @@ TEST_CASE("the parity-split evaluation of symmetric plans equals the general one
     CHECK((b.deflection_rate - a.deflection_rate).cwiseAbs().maxCoeff() < 1e-15);
     CHECK((b.deflection_acceleration - a.deflection_acceleration).cwiseAbs().maxCoeff() < 1e-13);
   }
+}
+
+TEST_CASE("no plan escapes the end check: a profile that ends elsewhere than asked is refused", "[planner]") {
+  // The only constructor takes the states asked for; one that skipped the check would not compile.
+  using Plan = flexarm::Plan<double>;
+  using State = flexarm::ArmState<double>;
+  static_assert(!std::is_constructible_v<Plan, const ModalModel<double>&, double, flexarm::ProfileShape<double>, int>);
+  static_assert(!std::is_default_constructible_v<Plan>);
+  const flexarm::RestProfile<double> shape(9);
+  flexarm::ProfileShape<double> profile;  // the paper's profile, 0 -> pi/2
+  profile.degree = 19;
+  profile.derivatives = [&shape](int, const double& x, Eigen::VectorXd& out) {
+    for (Eigen::Index k = 0; k < out.size(); ++k) out(k) = kPi / 2 * shape.derivative(static_cast<int>(k), x);
+  };
+  CHECK_NOTHROW(Plan(paper_model(), 2.0, profile, 1, State::rest(0, 3), State::rest(kPi / 2, 3)));
+  // Asked to end 1e-3 rad short (1e3 times the 1e-6 tolerance of the move): refused, and the message says how far.
+  CHECK_THROWS_WITH(Plan(paper_model(), 2.0, profile, 1, State::rest(0, 3), State::rest(kPi / 2 - 1e-3, 3)),
+                    Contains("it would end 0.001") && Contains("from the state asked for"));
+  // Asked to start elsewhere.
+  CHECK_THROWS_AS(Plan(paper_model(), 2.0, profile, 1, State::rest(0.1, 3), State::rest(kPi / 2, 3)),
+                  flexarm::NumericalLimit);
+  // Asked to end with mode 2 deflected, which this profile (ending at rest) does not give.
+  State vibrating = State::rest(kPi / 2, 3);
+  vibrating.deflection(1) = 1e-3;
+  CHECK_THROWS_AS(Plan(paper_model(), 2.0, profile, 1, State::rest(0, 3), vibrating), flexarm::NumericalLimit);
 }
