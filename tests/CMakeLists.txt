@@ -41,3 +41,7 @@ add_executable(example_plan ${PROJECT_SOURCE_DIR}/docs/example_plan.cpp)
 target_link_libraries(example_plan PRIVATE flexarm::flexarm flexarm_warnings)
 add_test(NAME readme_example_plan COMMAND example_plan)
 set_tests_properties(readme_example_plan PROPERTIES PASS_REGULAR_EXPRESSION "peak torque 2\\.78[0-9]* N m, degree 19")
+
+# The docs stay honest: links and named paths in README.md and docs/*.md exist, the README stays a front page
+# (<= 300 lines) and shows docs/example_plan.cpp verbatim.
+add_test(NAME docs_links_and_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.sh ${PROJECT_SOURCE_DIR})
