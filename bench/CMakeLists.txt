@@ -20,7 +20,7 @@ foreach(source IN LISTS bench_sources)
     target_link_libraries(${name} PRIVATE flexarm::simulation)
   endif()
   if(name MATCHES "^bench_opt")
-    target_link_libraries(${name} PRIVATE flexarm::optimization flexarm::simulation)
+    target_link_libraries(${name} PRIVATE flexarm::optimization)
   endif()
   if(name STREQUAL "bench_cli")  # times the whole flexarm process
     target_compile_definitions(${name} PRIVATE FLEXARM_CLI_BINARY="$<TARGET_FILE:flexarm_cli>")

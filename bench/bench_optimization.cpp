@@ -5,6 +5,7 @@
 #include <flexarm/bang_coast_bang.hpp>
 #include <flexarm/flexarm.hpp>
 #include <flexarm/input_shaping.hpp>
+#include <flexarm/optimization/compare.hpp>
 #include <flexarm/optimization/minimum_peak.hpp>
 
 using namespace flexarm;
@@ -16,6 +17,7 @@ const ModalModel<double>& model(int n) {
   return n == 3 ? three : five;
 }
 const RestToRest<double> kMove{0, M_PI / 2, 2.0};
+const optimization::RestToRestAngles kAngles = optimization::RestToRestAngles::of(kMove);
 }  // namespace
 
 static void baseline_polynomial_plan(benchmark::State& state) {
@@ -49,29 +51,27 @@ static void minimum_time_search(benchmark::State& state) {
   optimization::MinimumTimeOptions options;
   options.torque_limit = static_cast<double>(state.range(0));
   options.family.intervals = 32;
-  for (auto _ : state) benchmark::DoNotOptimize(optimization::minimum_time_plan(model(3), 0, M_PI / 2, options));
+  for (auto _ : state) benchmark::DoNotOptimize(optimization::minimum_time_plan(model(3), kAngles, options));
 }
 BENCHMARK(minimum_time_search)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 static void robust_minimum_time_search(benchmark::State& state) {
-  // Issue 6 item 4: +-15 % band, 5 % of the unshaped bang-bang's residual, 32 intervals (as in the tests).
+  // The README's robust minimum time: +-15 % band, 5 % of the unshaped bang-bang's residual, 32 intervals (as in
+  // the tests).
   optimization::MinimumTimeOptions options;
   options.torque_limit = static_cast<double>(state.range(0));
   options.family.intervals = 32;
   optimization::RobustnessBand band;
   band.tolerance = optimization::unshaped_bang_bang_tolerance(model(3), options.torque_limit, 0.05);
   options.robustness = band;
-  for (auto _ : state) benchmark::DoNotOptimize(optimization::minimum_time_plan(model(3), 0, M_PI / 2, options));
+  for (auto _ : state) benchmark::DoNotOptimize(optimization::minimum_time_plan(model(3), kAngles, options));
 }
 BENCHMARK(robust_minimum_time_search)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(1);
-
-#ifdef FLEXARM_OPTIMIZATION_HAS_COMPARE
-#include <flexarm/optimization/compare.hpp>
 
 static void compare_methods_all(benchmark::State& state) {
   optimization::CompareOptions options;
   options.torque_limit = 1.0;
-  for (auto _ : state) benchmark::DoNotOptimize(optimization::compare_methods(model(3), 0, M_PI / 2, options));
+  for (auto _ : state) benchmark::DoNotOptimize(optimization::compare_methods(model(3), kAngles, options));
 }
 BENCHMARK(compare_methods_all)->Unit(benchmark::kMillisecond)->Iterations(1);
 
@@ -79,10 +79,8 @@ static void compare_methods_fast(benchmark::State& state) {
   // The seven methods without an LP: fixed-shape rescaling, shaping, and the 61-point residual curves.
   optimization::CompareOptions options;
   options.torque_limit = 1.0;
-  options.methods = {optimization::Method::polynomial, optimization::Method::low_degree,
-                     optimization::Method::robust_polynomial, optimization::Method::bang_coast_bang,
-                     optimization::Method::zv, optimization::Method::zvd, optimization::Method::ei};
-  for (auto _ : state) benchmark::DoNotOptimize(optimization::compare_methods(model(3), 0, M_PI / 2, options));
+  using M = optimization::ComparedMethod;
+  options.methods = {M::polynomial, M::low_degree, M::robust_polynomial, M::bang_coast_bang, M::zv, M::zvd, M::ei};
+  for (auto _ : state) benchmark::DoNotOptimize(optimization::compare_methods(model(3), kAngles, options));
 }
 BENCHMARK(compare_methods_fast)->Unit(benchmark::kMillisecond)->Iterations(3);
-#endif

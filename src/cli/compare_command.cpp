@@ -196,7 +196,7 @@ void run_compare(const CommonOptions& common, const CompareCommandOptions& optio
   }
   opt::Comparison comparison;
   try {
-    comparison = opt::compare_methods(model, options.from_deg * kDegree, options.to_deg * kDegree, compare);
+    comparison = opt::compare_methods(model, {options.from_deg * kDegree, options.to_deg * kDegree}, compare);
   } catch (const InvalidInput& error) {
     throw UsageError(error.what());
   } catch (const std::exception& error) {  // InfeasibleLimits, LpError, NumericalLimit

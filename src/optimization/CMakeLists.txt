@@ -1,10 +1,12 @@
 # flexarm::optimization: optimised profiles (minimum peak, minimum time, robust) as linear programs solved by
 # COIN-OR CLP (EPL; Debian's coinor-libclp-dev), and the comparison with input shaping. Its own target, so that the
-# header-only core keeps its two dependencies.
+# header-only core keeps its two dependencies; it needs the core and CLP only.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 
-add_library(flexarm_optimization STATIC linear_program.cpp minimum_peak.cpp)
+add_library(flexarm_optimization STATIC
+  linear_program.cpp validation.cpp spline_problem.cpp minimum_peak.cpp minimum_time.cpp piecewise_constant.cpp
+  compare.cpp)
 add_library(flexarm::optimization ALIAS flexarm_optimization)
 set_target_properties(flexarm_optimization PROPERTIES EXPORT_NAME optimization POSITION_INDEPENDENT_CODE ON)
 target_compile_features(flexarm_optimization PUBLIC cxx_std_17)
@@ -14,11 +16,8 @@ target_link_libraries(flexarm_optimization
   PRIVATE $<BUILD_INTERFACE:flexarm_warnings>)
 target_link_libraries(flexarm_optimization
   PUBLIC $<BUILD_INTERFACE:PkgConfig::CLP> $<INSTALL_INTERFACE:${CLP_LINK_LIBRARIES}>)
-if(TARGET flexarm_simulation AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/compare.cpp)
-  target_sources(flexarm_optimization PRIVATE compare.cpp)
-  target_link_libraries(flexarm_optimization PUBLIC flexarm::simulation)
-  target_compile_definitions(flexarm_optimization PUBLIC FLEXARM_OPTIMIZATION_HAS_COMPARE=1)
-endif()
+# The command-line tool builds `flexarm compare` when it finds this.
+target_compile_definitions(flexarm_optimization PUBLIC FLEXARM_OPTIMIZATION_HAS_COMPARE=1)
 
 if(NOT FLEXARM_CMAKE_DIR)
   set(FLEXARM_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/flexarm)

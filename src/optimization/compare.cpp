@@ -1,68 +1,34 @@
-// flexarm's profiles against the input-shaping baselines on one arm and one move (issue 6, item 6).
+// flexarm's profiles against the input-shaping baselines on one arm and one move (README, flexarm against input
+// shaping).
 #include "flexarm/optimization/compare.hpp"
 
 #include <algorithm>
-#include <boost/math/quadrature/gauss.hpp>
 #include <chrono>
 #include <cmath>
 #include <complex>
 
 #include "flexarm/planner.hpp"
+#include "flexarm/residual_vibration.hpp"
+#include "validation.hpp"
 
 namespace flexarm::optimization {
 
 namespace {
 
-using Complex = std::complex<double>;
-
-/// A torque history sampled at Gauss-Legendre nodes on panels ending at every breakpoint: its spectrum at any
+/// A torque history sampled at the nodes of Duhamel's integral (residual_vibration.hpp): its spectrum at any
 /// frequency is then one sum.
 struct Sampled {
-  std::vector<double> nodes, weights, values;
+  DuhamelQuadrature rule;
+  Eigen::VectorXd values;
   double duration = 0;
 
-  Sampled(const std::function<double(double)>& torque, double T, const std::vector<double>& breaks, int panels = 400)
-      : duration(T) {
-    constexpr int kPoints = 20;
-    using Gauss = boost::math::quadrature::gauss<double, kPoints>;
-    std::vector<double> ends{0, T};
-    for (const double b : breaks)
-      if (b > 0 && b < T) ends.push_back(b);
-    std::sort(ends.begin(), ends.end());
-    const double width = T / panels;
-    for (std::size_t k = 0; k + 1 < ends.size(); ++k) {
-      const double a = ends[k], b = ends[k + 1];
-      if (b - a <= 1e-14 * T) continue;
-      const int pieces = std::max(1, static_cast<int>(std::ceil((b - a) / width)));
-      for (int p = 0; p < pieces; ++p) {
-        const double left = a + (b - a) * p / pieces, right = a + (b - a) * (p + 1) / pieces;
-        const double half = (right - left) / 2, mid = (right + left) / 2;
-        for (std::size_t j = 0; j < Gauss::abscissa().size(); ++j) {
-          const double x = Gauss::abscissa()[j], w = Gauss::weights()[j];
-          for (const double sign : {1.0, -1.0}) {
-            if (x == 0 && sign < 0) continue;
-            nodes.push_back(mid + sign * x * half);
-            weights.push_back(w * half);
-            values.push_back(torque(mid + sign * x * half));
-          }
-        }
-      }
-    }
-  }
+  Sampled(const std::function<double(double)>& torque, double T, const std::vector<double>& breaks)
+      : rule(T, breaks, 400), values(rule.sample(torque)), duration(T) {}
 
-  Complex spectrum(double omega) const {
-    Complex sum(0, 0);
-    for (std::size_t k = 0; k < nodes.size(); ++k) sum += weights[k] * values[k] * std::polar(1.0, -omega * nodes[k]);
-    return sum;
-  }
-  double peak_of_samples() const {
-    double peak = 0;
-    for (const double v : values) peak = std::max(peak, std::abs(v));
-    return peak;
-  }
+  std::complex<double> spectrum(double omega) const { return rule.spectrum(values, omega); }
   double rms() const {
     double sum = 0;
-    for (std::size_t k = 0; k < nodes.size(); ++k) sum += weights[k] * values[k] * values[k];
+    for (Eigen::Index k = 0; k < values.size(); ++k) sum += rule.weights()(k) * values(k) * values(k);
     return std::sqrt(sum / duration);
   }
 };
@@ -72,7 +38,7 @@ double residual_fraction(const ModalModel<double>& model, const Sampled& torque,
   double worst = 0;
   for (int i = 0; i < model.modes(); ++i) {
     const double nominal = model.frequencies()(i), omega = nominal * (1 + error);
-    const double amplitude = std::abs(model.input_gains()(i)) * std::abs(torque.spectrum(omega)) / omega;
+    const double amplitude = residual_amplitude(torque.spectrum(omega), omega, model.input_gains()(i));
     const double envelope = 4 * reference * std::abs(model.input_gains()(i)) / (nominal * nominal);
     worst = std::max(worst, amplitude / envelope);
   }
@@ -111,49 +77,50 @@ std::vector<double> default_curve_errors() {
 
 }  // namespace
 
-const std::vector<Method>& all_methods() {
-  static const std::vector<Method> methods{Method::polynomial,   Method::low_degree,   Method::robust_polynomial,
-                                           Method::bang_coast_bang, Method::minimum_peak, Method::minimum_time,
-                                           Method::robust_minimum_time, Method::zv,   Method::zvd,
-                                           Method::ei};
+const std::vector<ComparedMethod>& all_methods() {
+  using M = ComparedMethod;
+  static const std::vector<ComparedMethod> methods{M::polynomial,      M::low_degree,   M::robust_polynomial,
+                                                   M::bang_coast_bang, M::minimum_peak, M::minimum_time,
+                                                   M::robust_minimum_time, M::zv, M::zvd, M::ei};
   return methods;
 }
 
-std::string method_key(Method method) {
+std::string method_key(ComparedMethod method) {
   switch (method) {
-    case Method::polynomial: return "polynomial";
-    case Method::low_degree: return "low-degree";
-    case Method::robust_polynomial: return "robust-m2";
-    case Method::bang_coast_bang: return "bang-coast-bang";
-    case Method::minimum_peak: return "minimum-peak";
-    case Method::minimum_time: return "minimum-time";
-    case Method::robust_minimum_time: return "robust-minimum-time";
-    case Method::zv: return "zv";
-    case Method::zvd: return "zvd";
-    case Method::ei: return "ei";
+    case ComparedMethod::polynomial: return "polynomial";
+    case ComparedMethod::low_degree: return "low-degree";
+    case ComparedMethod::robust_polynomial: return "robust-m2";
+    case ComparedMethod::bang_coast_bang: return "bang-coast-bang";
+    case ComparedMethod::minimum_peak: return "minimum-peak";
+    case ComparedMethod::minimum_time: return "minimum-time";
+    case ComparedMethod::robust_minimum_time: return "robust-minimum-time";
+    case ComparedMethod::zv: return "zv";
+    case ComparedMethod::zvd: return "zvd";
+    case ComparedMethod::ei: return "ei";
   }
   return "?";
 }
 
-std::string method_label(Method method, int modes) {
+std::string method_label(ComparedMethod method, int modes) {
   switch (method) {
-    case Method::polynomial: return "polynomial, degree " + std::to_string(default_degree(modes));
-    case Method::low_degree: return "polynomial, degree " + std::to_string(4 * modes + 5);
-    case Method::robust_polynomial: return "robust polynomial m = 2, degree " + std::to_string(default_degree(modes, 2));
-    case Method::bang_coast_bang: return "bang-coast-bang";
-    case Method::minimum_peak: return "minimum peak (LP)";
-    case Method::minimum_time: return "minimum time (LP)";
-    case Method::robust_minimum_time: return "robust minimum time (LP)";
-    case Method::zv: return "ZV-shaped bang-bang";
-    case Method::zvd: return "ZVD-shaped bang-bang";
-    case Method::ei: return "EI-shaped bang-bang";
+    case ComparedMethod::polynomial: return "polynomial, degree " + std::to_string(default_degree(modes));
+    case ComparedMethod::low_degree: return "polynomial, degree " + std::to_string(4 * modes + 5);
+    case ComparedMethod::robust_polynomial:
+      return "robust polynomial m = 2, degree " + std::to_string(default_degree(modes, 2));
+    case ComparedMethod::bang_coast_bang: return "bang-coast-bang";
+    case ComparedMethod::minimum_peak: return "minimum peak (LP)";
+    case ComparedMethod::minimum_time: return "minimum time (LP)";
+    case ComparedMethod::robust_minimum_time: return "robust minimum time (LP)";
+    case ComparedMethod::zv: return "ZV-shaped bang-bang";
+    case ComparedMethod::zvd: return "ZVD-shaped bang-bang";
+    case ComparedMethod::ei: return "EI-shaped bang-bang";
   }
   return "?";
 }
 
-Method method_from_key(const std::string& key) {
+ComparedMethod method_from_key(const std::string& key) {
   std::string list;
-  for (const Method method : all_methods()) {
+  for (const ComparedMethod method : all_methods()) {
     if (method_key(method) == key) return method;
     list += (list.empty() ? "" : ", ") + method_key(method);
   }
@@ -171,11 +138,9 @@ double residual_percent(const ModalModel<double>& model, const std::function<dou
   return 100 * residual_fraction(model, Sampled(torque, duration, breaks), reference_torque, frequency_error);
 }
 
-Comparison compare_methods(const ModalModel<double>& model, double initial_angle, double final_angle,
+Comparison compare_methods(const ModalModel<double>& model, const RestToRestAngles& move,
                            const CompareOptions& options) {
-  detail::require(std::isfinite(initial_angle), "initial_angle", initial_angle, "a finite angle [rad]");
-  detail::require(std::isfinite(final_angle) && final_angle != initial_angle, "final_angle", final_angle,
-                  "a finite angle other than initial_angle");
+  internal::validate_angles(model, move);
   if (options.torque_limit.has_value() == options.duration.has_value())
     throw InvalidInput("torque_limit", "give exactly one of torque_limit and duration (got " + std::string(options.torque_limit ? "both" : "neither") + ")");
   if (options.torque_limit)
@@ -193,7 +158,7 @@ Comparison compare_methods(const ModalModel<double>& model, double initial_angle
 
   Comparison comparison;
   comparison.given_torque = options.torque_limit.has_value();
-  comparison.travel = final_angle - initial_angle;
+  comparison.travel = move.travel();
   comparison.frequency_errors = options.frequency_errors;
   comparison.curve_errors = options.curve_errors.empty() ? default_curve_errors() : options.curve_errors;
   for (const double e : comparison.curve_errors)
@@ -223,20 +188,20 @@ Comparison compare_methods(const ModalModel<double>& model, double initial_angle
         MinimumTimeOptions search;
         search.torque_limit = comparison.torque_limit;
         search.family = options.family;
-        const MinimumTimeResult result = minimum_time_plan(model, initial_angle, final_angle, search);
+        const MinimumTimeResult result = minimum_time_plan(model, move, search);
         optimum = result.best;
         optimum_solves = result.lp_solves;
       } else {
         MinimumPeakOptions lp;
         lp.family = options.family;
-        optimum = minimum_peak_plan(model, RestToRest<double>{initial_angle, final_angle, comparison.duration}, lp);
+        optimum = minimum_peak_plan(model, move.with_duration(comparison.duration), lp);
         optimum_solves = optimum->lp_solves;
       }
     }
     return *optimum;
   };
 
-  for (const Method method : options.methods) {
+  for (const ComparedMethod method : options.methods) {
     const auto started = std::chrono::steady_clock::now();
     MethodResult row;
     row.method = method;
@@ -250,50 +215,52 @@ Comparison compare_methods(const ModalModel<double>& model, double initial_angle
       else
         plan = make(comparison.duration);
     };
-    auto rest = [&](double T) { return RestToRest<double>{initial_angle, final_angle, T}; };
     switch (method) {
-      case Method::polynomial:
-        fixed_shape([&](double T) { return plan_rest_to_rest(model, rest(T)); });
+      case ComparedMethod::polynomial:
+        fixed_shape([&](double T) { return plan_rest_to_rest(model, move.with_duration(T)); });
         break;
-      case Method::low_degree:
-        fixed_shape([&](double T) { return plan_rest_to_rest(model, rest(T), ProfileOptions{4 * n + 5, 1}); });
+      case ComparedMethod::low_degree:
+        fixed_shape(
+            [&](double T) { return plan_rest_to_rest(model, move.with_duration(T), ProfileOptions{4 * n + 5, 1}); });
         break;
-      case Method::robust_polynomial:
-        fixed_shape([&](double T) { return plan_rest_to_rest(model, rest(T), ProfileOptions{0, 2}); });
+      case ComparedMethod::robust_polynomial:
+        fixed_shape([&](double T) { return plan_rest_to_rest(model, move.with_duration(T), ProfileOptions{0, 2}); });
         break;
-      case Method::bang_coast_bang:
-        fixed_shape([&](double T) { return plan_bang_coast_bang(model, rest(T), options.bang_coast_bang); });
+      case ComparedMethod::bang_coast_bang:
+        fixed_shape(
+            [&](double T) { return plan_bang_coast_bang(model, move.with_duration(T), options.bang_coast_bang); });
         break;
-      case Method::minimum_peak:
-      case Method::minimum_time: {
+      case ComparedMethod::minimum_peak:
+      case ComparedMethod::minimum_time: {
         const bool computed = optimum.has_value();
         plan = plain_optimum().plan;
         row.lp_solves = computed ? 0 : optimum_solves;
         break;
       }
-      case Method::robust_minimum_time:
+      case ComparedMethod::robust_minimum_time:
         if (comparison.given_torque) {
           MinimumTimeOptions search;
           search.torque_limit = comparison.torque_limit;
           search.family = options.family;
           search.robustness = band;
-          const MinimumTimeResult result = minimum_time_plan(model, initial_angle, final_angle, search);
+          const MinimumTimeResult result = minimum_time_plan(model, move, search);
           plan = result.best.plan;
           row.lp_solves = result.lp_solves;
         } else {
           MinimumPeakOptions lp;
           lp.family = options.family;
           lp.robustness = band;
-          const MinimumPeakResult result = minimum_peak_plan(model, rest(comparison.duration), lp);
+          const MinimumPeakResult result = minimum_peak_plan(model, move.with_duration(comparison.duration), lp);
           plan = result.plan;
           row.lp_solves = result.lp_solves;
         }
         break;
-      case Method::zv:
-      case Method::zvd:
-      case Method::ei: {
-        const ShaperType type = method == Method::zv ? ShaperType::zv : method == Method::zvd ? ShaperType::zvd
-                                                                                              : ShaperType::ei;
+      case ComparedMethod::zv:
+      case ComparedMethod::zvd:
+      case ComparedMethod::ei: {
+        const ShaperType type = method == ComparedMethod::zv    ? ShaperType::zv
+                                : method == ComparedMethod::zvd ? ShaperType::zvd
+                                                                : ShaperType::ei;
         if (comparison.given_torque) {
           shaped = shaped_bang_bang(model, travel, comparison.torque_limit, type, options.shaper_tolerance);
         } else {
@@ -334,15 +301,16 @@ Comparison compare_methods(const ModalModel<double>& model, double initial_angle
   return comparison;
 }
 
-MatchedRobustness matched_robustness(const ModalModel<double>& model, double travel, double torque_limit,
-                                     ShaperType shaper, const ProfileFamily& family, double tolerance,
-                                     int band_samples) {
+MatchedRobustness matched_robustness(const ModalModel<double>& model, const RestToRestAngles& move,
+                                     double torque_limit, ShaperType shaper, const ProfileFamily& family,
+                                     double tolerance, int band_samples) {
+  internal::validate_angles(model, move);
   detail::require(std::isfinite(tolerance) && tolerance > 0 && tolerance < 1, "tolerance", tolerance,
                   "a fraction in (0, 1)");
   MatchedRobustness matched;
   matched.shaper = shaper;
   matched.tolerance = tolerance;
-  const PiecewiseConstantTorque<double> shaped = shaped_bang_bang(model, travel, torque_limit, shaper);
+  const PiecewiseConstantTorque<double> shaped = shaped_bang_bang(model, move.travel(), torque_limit, shaper);
   matched.shaper_duration = shaped.duration();
   const Sampled sampled([&](double t) { return shaped(t); }, shaped.duration(), shaped.times());
   // The largest band, in steps of 0.1 %, over which the shaped command stays within the tolerance.
@@ -359,7 +327,7 @@ MatchedRobustness matched_robustness(const ModalModel<double>& model, double tra
   search.torque_limit = torque_limit;
   search.family = family;
   search.robustness = band;
-  const MinimumTimeResult result = minimum_time_plan(model, 0, travel, search);
+  const MinimumTimeResult result = minimum_time_plan(model, move, search);
   matched.robust_duration = result.duration;
   matched.lp_solves = result.lp_solves;
   const Plan<double>& plan = result.best.plan;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <flexarm/flexarm.hpp>
 #include <flexarm/optimization/minimum_peak.hpp>
+#include <flexarm/residual_vibration.hpp>
 #include <flexarm/simulation/laws.hpp>
 #include <flexarm/simulation/residual.hpp>
 #include <flexarm/simulation/simulator.hpp>
@@ -65,7 +66,7 @@ TEST_CASE("minimum time under tau_max = 1 and 3 N m", "[optimization][minimum-ti
   MinimumTimeOptions options;
   options.torque_limit = limit;
   options.family.intervals = 32;  // coarser than the default, for the test's time
-  const auto result = minimum_time_plan(paper_model(), 0, kFinal, options);
+  const auto result = minimum_time_plan(paper_model(), {0, kFinal}, options);
   WARN("tau_max = " << limit << " N m: T = " << result.duration << " s, rigid bang-bang "
                     << result.rigid_time << " s (ratio " << result.duration / result.rigid_time << "), peak "
                     << result.best.peak << " N m, " << result.lp_solves << " LPs, simulated residual "
@@ -88,9 +89,9 @@ TEST_CASE("limits no move can meet: clear errors, with the smallest feasible T",
   using Catch::Matchers::Contains;
   MinimumTimeOptions bad;
   bad.torque_limit = 0;
-  CHECK_THROWS_WITH(minimum_time_plan(paper_model(), 0, kFinal, bad), Contains("torque_limit = 0 is invalid"));
+  CHECK_THROWS_WITH(minimum_time_plan(paper_model(), {0, kFinal}, bad), Contains("torque_limit = 0 is invalid"));
   bad.torque_limit = -1;
-  CHECK_THROWS_AS(minimum_time_plan(paper_model(), 0, kFinal, bad), InvalidInput);
+  CHECK_THROWS_AS(minimum_time_plan(paper_model(), {0, kFinal}, bad), InvalidInput);
 
   MinimumPeakOptions limited;
   limited.family.intervals = 24;

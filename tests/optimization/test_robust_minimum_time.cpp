@@ -1,4 +1,4 @@
-// Robust minimum time (issue 6, item 4): the shortest rest-to-rest move under |tau| <= tau_max whose residual
+// Robust minimum time (README, Optimised profiles): the shortest rest-to-rest move under |tau| <= tau_max whose residual
 // vibration stays below V_i in every mode for every plant frequency within +-15 % of the model's, V_i = 5 % of
 // what the unshaped rigid bang-bang under tau_max leaves. Checked by an independent Duhamel integration on a
 // frequency grid 5 times denser than the LP's samples, and against the non-robust minimum time.
@@ -41,10 +41,10 @@ TEST_CASE("robust minimum time: residual below 5 % of the unshaped bang-bang's o
   options.torque_limit = limit;
   options.family.intervals = 32;  // coarser than the default, for the test's time
   options.robustness = band;
-  const auto robust = minimum_time_plan(paper_model(), 0, kFinal, options);
+  const auto robust = minimum_time_plan(paper_model(), {0, kFinal}, options);
   MinimumTimeOptions plain = options;
   plain.robustness.reset();
-  const auto fastest = minimum_time_plan(paper_model(), 0, kFinal, plain);
+  const auto fastest = minimum_time_plan(paper_model(), {0, kFinal}, plain);
   WARN("robust T = " << robust.duration << " s (" << robust.lp_solves << " LPs), non-robust " << fastest.duration
                      << " s, rigid " << robust.rigid_time << " s; robust / non-robust "
                      << robust.duration / fastest.duration);
@@ -81,10 +81,10 @@ TEST_CASE("robust minimum time: a tolerance no move up to the longest T meets is
   options.family.intervals = 16;
   options.robustness = band;
   options.longest = 3;
-  CHECK_THROWS_WITH(minimum_time_plan(paper_model(), 0, kFinal, options),
+  CHECK_THROWS_WITH(minimum_time_plan(paper_model(), {0, kFinal}, options),
                     Contains("no rest-to-rest profile up to T = 3 s meets the limits") &&
                         Contains("robustness band and tolerance cannot be met"));
   band.tolerance.pop_back();
   options.robustness = band;
-  CHECK_THROWS_WITH(minimum_time_plan(paper_model(), 0, kFinal, options), Contains("robustness.tolerance"));
+  CHECK_THROWS_WITH(minimum_time_plan(paper_model(), {0, kFinal}, options), Contains("robustness.tolerance"));
 }

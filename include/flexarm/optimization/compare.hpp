@@ -1,12 +1,12 @@
 /// @file
-/// flexarm's profiles and the input-shaping baselines side by side on one arm and one move (issue 6, item 6):
-/// per method, the move time under a torque limit tau_max (or the peak torque for a given T), the RMS torque, the
-/// ratio of the peak to the rigid floor 4 J |dtheta| / T^2, and the residual vibration after the move on the nominal
-/// plant and with every plant frequency off by a relative error (input gains unchanged).
+/// flexarm's profiles and the input-shaping baselines side by side on one arm and one move (README, flexarm against
+/// input shaping): per method, the move time under a torque limit tau_max (or the peak torque for a given T), the
+/// RMS torque, the ratio of the peak to the rigid floor 4 J |dtheta| / T^2, and the residual vibration after the
+/// move on the nominal plant and with every plant frequency off by a relative error (input gains unchanged).
 ///
 /// Residual vibration of mode i: the amplitude A_i = sqrt(delta_i^2 + (delta_i' / omega)^2) after the move, by the
-/// exact (Duhamel) response of the undamped mode, |phi_i'(0)| |int tau(t) e^(-i omega t) dt| / omega, with
-/// Gauss-Legendre quadrature on panels that end at every breakpoint (relative error ~1e-13). It is reported as a
+/// exact (Duhamel) response of the undamped mode, |phi_i'(0)| |int tau(t) e^(-i omega t) dt| / omega
+/// (residual_vibration.hpp, on 400 panels that end at every breakpoint: relative error ~1e-13). It is reported as a
 /// percentage of the envelope of what the unshaped rigid bang-bang under tau_ref leaves, 4 tau_ref |phi_i'(0)| /
 /// omega_i^2 (Singer-Seering's percentage vibration), worst mode; tau_ref = tau_max, or 4 J |dtheta| / T^2 for a
 /// given T. The model's damping is not used in the residual (the paper's arm is undamped).
@@ -24,7 +24,8 @@
 
 namespace flexarm::optimization {
 
-enum class Method {
+/// The methods compare_methods() sets side by side.
+enum class ComparedMethod {
   polynomial,           ///< the paper's plan, degree 4 n_e + 7 (19 for n_e = 3)
   low_degree,           ///< the paper's plan, degree 4 n_e + 5
   robust_polynomial,    ///< the paper's robust plan, m = 2
@@ -38,19 +39,19 @@ enum class Method {
 };
 
 /// The ten methods in the table's order.
-const std::vector<Method>& all_methods();
+const std::vector<ComparedMethod>& all_methods();
 /// "polynomial", "low-degree", "robust-m2", "bang-coast-bang", "minimum-peak", "minimum-time",
 /// "robust-minimum-time", "zv", "zvd", "ei".
-std::string method_key(Method method);
+std::string method_key(ComparedMethod method);
 /// A label for people, with the degree for n_e modes ("19th-degree polynomial").
-std::string method_label(Method method, int modes);
+std::string method_label(ComparedMethod method, int modes);
 /// @throws flexarm::InvalidInput for an unknown key.
-Method method_from_key(const std::string& key);
+ComparedMethod method_from_key(const std::string& key);
 
 struct CompareOptions {
   std::optional<double> torque_limit;  ///< tau_max [N m]: each method's shortest move under it
   std::optional<double> duration;      ///< T [s]: each method's peak for a move of this duration (exactly one of two)
-  std::vector<Method> methods = all_methods();
+  std::vector<ComparedMethod> methods = all_methods();
   /// The table's frequency errors (each reported as the worse of +e and -e).
   std::vector<double> frequency_errors{0.05, 0.10, 0.20};
   /// The curves' frequency errors (default -30 % .. +30 % in steps of 1 %).
@@ -71,7 +72,7 @@ struct CompareOptions {
 };
 
 struct MethodResult {
-  Method method = Method::polynomial;
+  ComparedMethod method = ComparedMethod::polynomial;
   std::string key, label;
   double duration = 0;     ///< T [s]
   double peak = 0;         ///< max |tau| [N m]
@@ -95,11 +96,12 @@ struct Comparison {
   std::vector<MethodResult> methods;
 };
 
-/// The comparison on `model` for the move initial_angle -> final_angle.
+/// The comparison on `model` for the move (of each method's own duration under CompareOptions::torque_limit, or of
+/// CompareOptions::duration).
 /// @throws flexarm::InvalidInput for bad options (neither or both of torque_limit and duration, a non-positive
 ///         value, equal angles); InfeasibleLimits when an optimised method cannot meet its limits (e.g. a T shorter
 ///         than a shaper's own duration is reported by that method only: see MethodResult); LpError from CLP.
-Comparison compare_methods(const ModalModel<double>& model, double initial_angle, double final_angle,
+Comparison compare_methods(const ModalModel<double>& model, const RestToRestAngles& move,
                            const CompareOptions& options);
 
 /// The residual (percent of the unshaped envelope under reference_torque, worst mode) of a torque history on
@@ -108,9 +110,9 @@ double residual_percent(const ModalModel<double>& model, const std::function<dou
                         double duration, const std::vector<double>& breaks, double reference_torque,
                         double frequency_error);
 
-/// "Equal robustness" (issue 6): the band the shaped bang-bang achieves on this arm, the largest +-band (to 0.1 %)
-/// over which its residual stays <= `tolerance` (fraction of the unshaped envelope) in every mode, and the robust
-/// minimum-time move with that band and tolerance.
+/// "Equal robustness" (README, flexarm against input shaping): the band the shaped bang-bang achieves on this arm,
+/// the largest +-band (to 0.1 %) over which its residual stays <= `tolerance` (fraction of the unshaped envelope)
+/// in every mode, and the robust minimum-time move with that band and tolerance.
 struct MatchedRobustness {
   ShaperType shaper = ShaperType::zvd;
   double band = 0;              ///< the shaper's band (relative frequency error)
@@ -121,9 +123,11 @@ struct MatchedRobustness {
   int lp_solves = 0;
 };
 
+/// For the move under torque_limit; the shaper sees its travel only.
 /// @throws as minimum_time_plan().
-MatchedRobustness matched_robustness(const ModalModel<double>& model, double travel, double torque_limit,
-                                     ShaperType shaper, const ProfileFamily& family = CompareOptions{}.family,
-                                     double tolerance = 0.05, int band_samples = 9);
+MatchedRobustness matched_robustness(const ModalModel<double>& model, const RestToRestAngles& move,
+                                     double torque_limit, ShaperType shaper,
+                                     const ProfileFamily& family = CompareOptions{}.family, double tolerance = 0.05,
+                                     int band_samples = 9);
 
 }  // namespace flexarm::optimization

@@ -1,10 +1,10 @@
 /// @file
-/// Optimised rest-to-rest profiles (issue 6): the design output y_d is a clamped B-spline (spline_profile.hpp)
-/// whose first and last 2 n_e + 2 control points are fixed to theta_i and theta_f, so that every candidate is an
-/// exactly rest-to-rest plan of eq. (13); the torque
+/// Optimised rest-to-rest profiles, beyond the paper (README, Optimised profiles): the design output y_d is a
+/// clamped B-spline (spline_profile.hpp) whose first and last 2 n_e + 2 control points are fixed to theta_i and
+/// theta_f, so that every candidate is an exactly rest-to-rest plan of eq. (13); the torque
 ///   tau_d(x) = J / T^2 sum_k a_k y_d^(k+2)(x)   (a_k: mode_operator(), x = t / T)
 /// is linear in the free control points, and so are its rate and the residual vibration of a plant mode of any
-/// frequency, int_0^T tau_d(t) e^(-i omega t) dt. Each problem below is therefore a linear program (CLP):
+/// frequency, int_0^T tau_d(t) e^(-i omega t) dt (residual_vibration.hpp). Each problem below is therefore a linear program (CLP):
 ///   - minimum peak:  min s  subject to  -s <= tau_d(x_j) <= s on a grid refined at the peaks found,
 ///                    optionally |tau_d'(x_j)| <= rate limit;
 ///   - minimum time:  the shortest T whose minimum peak is <= tau_max (search on T to a relative tolerance);
@@ -25,6 +25,17 @@
 #include "flexarm/planner.hpp"
 
 namespace flexarm::optimization {
+
+/// A rest-to-rest move whose duration is not given: the search finds it (minimum time), or each method its own
+/// (compare_methods()).
+struct RestToRestAngles {
+  double initial_angle = 0;  ///< theta_i [rad]
+  double final_angle = 0;    ///< theta_f [rad]
+
+  static RestToRestAngles of(const RestToRest<double>& move) { return {move.initial_angle, move.final_angle}; }
+  double travel() const { return final_angle - initial_angle; }
+  RestToRest<double> with_duration(double duration) const { return {initial_angle, final_angle, duration}; }
+};
 
 /// Frequency-robustness constraints (specified insensitivity) for every modelled mode i:
 /// residual amplitude sqrt(delta_i^2 + (delta_i'/omega)^2) after T <= tolerance[i] for a plant frequency omega
@@ -124,15 +135,9 @@ struct MinimumTimeResult {
 
 /// The shortest rest-to-rest move under |tau_d| <= tau_max (and the optional rate limit and robustness band),
 /// in the spline family, to relative_tolerance on T.
-/// @throws flexarm::InvalidInput for tau_max <= 0 or other bad input; InfeasibleLimits when no T up to `longest`
-///         meets the limits (e.g. an unmeetable band or tolerance); LpError when CLP fails.
-MinimumTimeResult minimum_time_plan(const ModalModel<double>& model, double initial_angle, double final_angle,
+/// @throws flexarm::InvalidInput for tau_max <= 0, equal angles or other bad input; InfeasibleLimits when no T up
+///         to `longest` meets the limits (e.g. an unmeetable band or tolerance); LpError when CLP fails.
+MinimumTimeResult minimum_time_plan(const ModalModel<double>& model, const RestToRestAngles& move,
                                     const MinimumTimeOptions& options);
-
-/// Residual amplitude sqrt(delta^2 + (delta'/omega)^2) that a torque history on [0, duration] leaves in an undamped
-/// mode of frequency omega and input gain `gain`: |gain| |int tau(t) e^(-i omega t) dt| / omega, by Gauss-Legendre
-/// quadrature on `panels` panels (breakpoints, where tau may jump, should be panel ends: pass them in `breaks`).
-double residual_amplitude(const std::function<double(double)>& torque, double duration, double omega, double gain,
-                          const std::vector<double>& breaks = {}, int panels = 400);
 
 }  // namespace flexarm::optimization

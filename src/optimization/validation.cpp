@@ -1,0 +1,56 @@
+// The input checks the optimisation entry points share.
+#include "validation.hpp"
+
+#include <cmath>
+
+#include "flexarm/error.hpp"
+#include "flexarm/planner.hpp"
+
+namespace flexarm::optimization::internal {
+
+FamilySize resolve_family(const ProfileFamily& family, int modes) {
+  FamilySize size;
+  size.degree = family.degree == 0 ? 2 * modes + 4 : family.degree;
+  detail::require(size.degree >= 2 * modes + 3 && size.degree < kMaxCoefficients - 1, "family.degree", size.degree,
+                  std::to_string(2 * modes + 3) + " (2 n_e + 3, for a continuous torque) to " +
+                      std::to_string(kMaxCoefficients - 2));
+  const int fixed = 2 * modes + 2;
+  detail::require(family.intervals >= 1 && family.intervals + size.degree > 2 * fixed && family.intervals <= 4096,
+                  "family.intervals", family.intervals,
+                  "from " + std::to_string(2 * fixed - size.degree + 1) + " (more control points than the " +
+                      std::to_string(2 * fixed) + " fixed ones) to 4096");
+  detail::require(std::isfinite(family.grading) && family.grading >= 0 && family.grading < 1, "family.grading",
+                  family.grading, "[0, 1)");
+  size.grid = family.grid == 0 ? 12 : family.grid;
+  detail::require(size.grid >= 2 && size.grid <= 1000, "family.grid", size.grid, "2 to 1000 points per interval");
+  detail::require(family.refinements >= 0 && family.refinements <= 100, "family.refinements", family.refinements,
+                  "0 to 100");
+  return size;
+}
+
+void validate_band(const RobustnessBand& band, int modes) {
+  detail::require(std::isfinite(band.band) && band.band >= 0 && band.band < 1, "robustness.band", band.band,
+                  "a relative frequency error in [0, 1)");
+  detail::require(band.samples >= 1 && band.samples <= 200, "robustness.samples", band.samples, "1 to 200");
+  detail::require(band.polygon >= 4 && band.polygon <= 64, "robustness.polygon", band.polygon, "4 to 64");
+  if (static_cast<int>(band.tolerance.size()) != modes)
+    detail::throw_size("robustness.tolerance", static_cast<long long>(band.tolerance.size()),
+                       std::to_string(modes) + " (one per mode)");
+  for (int i = 0; i < modes; ++i)
+    detail::require(std::isfinite(band.tolerance[i]) && band.tolerance[i] > 0,
+                    "robustness.tolerance[" + std::to_string(i + 1) + "]", band.tolerance[i], "a finite value > 0");
+}
+
+void validate_limit(const std::optional<double>& limit, const std::string& field, const std::string& unit) {
+  if (limit)
+    detail::require(std::isfinite(*limit) && *limit > 0, field, *limit, "a finite value > 0 [" + unit + "]");
+}
+
+void validate_angles(const ModalModel<double>& model, const RestToRestAngles& move) {
+  // The core's checks do not depend on the duration: any valid one stands in for the duration still to be found.
+  detail::validate_move(model, move.with_duration(1.0));
+  detail::require(move.final_angle != move.initial_angle, "final_angle", move.final_angle,
+                  "an angle other than initial_angle (a move of zero length takes no time)");
+}
+
+}  // namespace flexarm::optimization::internal
