@@ -8,6 +8,7 @@
 #include <flexarm/planner.hpp>
 
 #include "modal_response.hpp"
+#include "paper_model.hpp"
 
 using Catch::Matchers::Contains;
 using flexarm::ModalModel;
@@ -16,10 +17,7 @@ using flexarm::RestToRest;
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-const ModalModel<double>& paper_model() {
-  static const auto model = ModalModel<double>::from_arm(flexarm::paper_arm<double>(), 3);
-  return model;
-}
+using flexarm::testing::paper_model;
 flexarm::Plan<double> paper_plan(double duration = 2.0, int degree = 19) {
   return flexarm::plan_rest_to_rest(paper_model(), RestToRest<double>{0.0, kPi / 2, duration}, {degree, 1});
 }
@@ -46,7 +44,7 @@ TEST_CASE("the paper's plan satisfies eqs. (2), (3) and (6) along the move", "[p
     worst_output = std::max(worst_output,
                             std::abs(sample.angle + plan.output_coefficients().dot(sample.deflection) - sample.output));
   }
-  // Tolerances: 1e-9 relative (the issue's floor); the Chebyshev tables are exact to a few ulps of the peak.
+  // Tolerances: 1e-9 relative (the README's, Numerical accuracy); the Chebyshev tables are exact to a few ulps of the peak.
   std::printf("paper plan: |J theta'' - tau|/peak %.2e, mode equations %.2e, |theta + c.delta - y_d| %.2e rad\n",
               worst_rigid / peak, worst_modes, worst_output);
   CHECK(worst_rigid / peak < 1e-9);

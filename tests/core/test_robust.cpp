@@ -8,15 +8,12 @@
 #include <flexarm/planner.hpp>
 
 #include "modal_response.hpp"
+#include "paper_model.hpp"
 
-using flexarm::ModalModel;
 using flexarm::RestToRest;
 
 namespace {
-const ModalModel<double>& paper_model() {
-  static const auto model = ModalModel<double>::from_arm(flexarm::paper_arm<double>(), 3);
-  return model;
-}
+using flexarm::testing::paper_model;
 
 /// Largest residual amplitude sqrt(delta^2 + (delta'/omega)^2) after T over the modes, with every plant
 /// frequency scaled by (1 + error) and the input gains unchanged.
