@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <Eigen/Dense>
+#include <cmath>
 #include <cstdio>
 #include <flexarm/flexarm.hpp>
 #include <flexarm/planner.hpp>
@@ -76,19 +77,45 @@ TEST_CASE("residual vibration falls as eps^m for a small frequency error eps", "
       // bent by the next order (see residual_power) by up to 0.2.
       CHECK(fit.leading_power == Approx(m).margin(0.05));
       CHECK(fit.raw_slope == Approx(m).margin(0.2));
+      // The README's "leading powers 1.00, 2.00, 3.00" are those of a plant above the model: to the digits printed.
+      if (sign > 0) CHECK(fit.leading_power == Approx(m).margin(0.005));
     }
   }
 }
 
-TEST_CASE("what robustness buys at large frequency errors (reported, T = 1 s and 2 s)", "[robust][report]") {
-  // Printed for the README: at +-10 % the higher degree and steeper profile of m > 1 can help or hurt.
-  for (double duration : {1.0, 2.0}) {
-    for (int m = 1; m <= 3; ++m) {
-      const auto plan = flexarm::plan_rest_to_rest(paper_model(), RestToRest<double>{0, 1.5708, duration}, {0, m});
-      std::printf("robust T=%.1f m=%d degree=%d peak=%.4g N m residual(-10%%)=%.3e residual(+10%%)=%.3e rad\n",
-                  duration, m, plan.degree(), plan.peak_torque(), residual_vibration(plan, -0.1),
-                  residual_vibration(plan, 0.1));
-    }
+TEST_CASE("what robustness buys at +-10 % frequency error: the README's table and its claims", "[robust][report]") {
+  // The README's table (90 deg, T = 1 s and 2 s, m = 1 .. 3): peak torque [N m] and the worst mode's residual
+  // amplitude at -10 % and +10 % [rad], each as printed, so within half a unit of its last digit.
+  struct Row {
+    double duration;
+    int m;
+    double peak, below, above;
+  };
+  const Row table[] = {{1.0, 1, 9.13, 1.2e-2, 9.6e-5}, {1.0, 2, 9.42, 1.1e-2, 3.6e-3}, {1.0, 3, 9.08, 3.4e-3, 1.7e-3},
+                       {2.0, 1, 2.79, 9.0e-6, 2.7e-7}, {2.0, 2, 3.91, 3.5e-6, 7.9e-8}, {2.0, 3, 4.47, 1.4e-5, 1.0e-7}};
+  auto as_printed = [](double value, double printed, double unit) {
+    return std::abs(value - printed) <= unit / 2 * (1 + 1e-9);
+  };
+  auto unit_of = [](double printed) { return std::pow(10.0, std::floor(std::log10(printed)) - 1); };  // 2 digits
+  double peak[2][3] = {}, below[2][3] = {};  // [T = 1 s, 2 s][m - 1]
+  for (const Row& row : table) {
+    const auto plan =
+        flexarm::plan_rest_to_rest(paper_model(), RestToRest<double>{0, 1.5708, row.duration}, {0, row.m});
+    const double low = residual_vibration(plan, -0.1), high = residual_vibration(plan, 0.1);
+    std::printf("robust T=%.1f m=%d degree=%d peak=%.4g N m residual(-10%%)=%.3e residual(+10%%)=%.3e rad\n",
+                row.duration, row.m, plan.degree(), plan.peak_torque(), low, high);
+    INFO("T = " << row.duration << " s, m = " << row.m);
+    CHECK(plan.degree() == 12 * row.m + 7);
+    CHECK(as_printed(plan.peak_torque(), row.peak, 0.01));
+    CHECK(as_printed(low, row.below, unit_of(row.below)));
+    CHECK(as_printed(high, row.above, unit_of(row.above)));
+    const int t = row.duration == 1.0 ? 0 : 1;
+    peak[t][row.m - 1] = plan.peak_torque();
+    below[t][row.m - 1] = low;
   }
-  SUCCEED();
+  // "It can help or hurt": at T = 1 s m = 3 leaves less vibration at -10 % than m = 1, at T = 2 s more.
+  CHECK(below[0][2] < below[0][0]);
+  CHECK(below[1][2] > below[1][0]);
+  // "Raises the peak torque (by 60 % for m = 3 at T = 2 s)": to the percent printed.
+  CHECK(peak[1][2] / peak[1][0] - 1 == Approx(0.60).margin(0.005));
 }
