@@ -36,8 +36,14 @@ static void shaped_bang_bang_zvd(benchmark::State& state) {
 BENCHMARK(shaped_bang_bang_zvd)->Unit(benchmark::kMicrosecond);
 
 static void minimum_peak_lp(benchmark::State& state) {
-  for (auto _ : state)
-    benchmark::DoNotOptimize(optimization::minimum_peak_plan(model(static_cast<int>(state.range(0))), kMove));
+  for (auto _ : state) {
+    try {
+      benchmark::DoNotOptimize(optimization::minimum_peak_plan(model(static_cast<int>(state.range(0))), kMove));
+    } catch (const flexarm::NumericalLimit& refused) {  // the end check refuses the n_e = 5 spline plan (1.8e-6 rad)
+      state.SkipWithError(refused.what());
+      break;
+    }
+  }
 }
 BENCHMARK(minimum_peak_lp)->Arg(3)->Arg(5)->Unit(benchmark::kMillisecond)->Iterations(3);
 
