@@ -6,6 +6,7 @@ option(FLEXARM_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" 
 option(FLEXARM_BUILD_SIMULATION "Build flexarm::simulation (links SUNDIALS CVODE)" ${PROJECT_IS_TOP_LEVEL})
 option(FLEXARM_BUILD_CLI "Build the flexarm command-line tool (needs the simulation)" ${PROJECT_IS_TOP_LEVEL})
 option(FLEXARM_BUILD_OPTIMIZATION "Build flexarm::optimization (links COIN-OR CLP)" ${PROJECT_IS_TOP_LEVEL})
+option(FLEXARM_BUILD_IDENTIFICATION "Build flexarm::identification (excitation and modal identification)" ${PROJECT_IS_TOP_LEVEL})
 option(FLEXARM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang; the `fuzz` preset)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -46,13 +47,16 @@ endif()
 if(FLEXARM_BUILD_OPTIMIZATION AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/optimization/CMakeLists.txt")
   add_subdirectory(src/optimization)
 endif()
+if(FLEXARM_BUILD_IDENTIFICATION AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/identification/CMakeLists.txt")
+  add_subdirectory(src/identification)
+endif()
 if(FLEXARM_BUILD_CLI AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/cli/CMakeLists.txt")
   add_subdirectory(src/cli)
 endif()
 
 install(TARGETS flexarm EXPORT flexarmTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-  PATTERN "simulation" EXCLUDE PATTERN "optimization" EXCLUDE)
+  PATTERN "simulation" EXCLUDE PATTERN "optimization" EXCLUDE PATTERN "identification" EXCLUDE)
 install(EXPORT flexarmTargets NAMESPACE flexarm:: DESTINATION ${FLEXARM_CMAKE_DIR})
 configure_package_config_file(cmake/flexarmConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/flexarmConfig.cmake
