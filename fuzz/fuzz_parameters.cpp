@@ -8,8 +8,8 @@
 #include <optional>
 #include <string>
 
+#include "arm_model.hpp"
 #include "cli_error.hpp"
-#include "model_builder.hpp"
 #include "parameters.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -18,7 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const flexarm::cli::ArmInput input = flexarm::cli::parse_parameters(text, "fuzz.yaml");
     if (input.source != "fuzz.yaml") std::abort();
     (void)flexarm::cli::physical_arm(input);
-    const flexarm::ModalModel<double> model = flexarm::cli::build_model(input, std::nullopt);
+    const flexarm::ModalModel<double> model = flexarm::cli::build_model(input, std::nullopt).modal();
     if (model.modes() < 1 || !std::isfinite(model.total_inertia()) || !model.frequencies().allFinite() ||
         !model.input_gains().allFinite() || !model.damping().allFinite())
       std::abort();

@@ -11,7 +11,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)
 
 add_library(flexarm_cli_lib STATIC
-  parameters.cpp model_builder.cpp table.cpp output.cpp gnuplot.cpp report.cpp plan_sampling.cpp
+  parameters.cpp arm_model.cpp table.cpp output.cpp gnuplot.cpp report.cpp plan_sampling.cpp
   commands.cpp simulate.cpp figures.cpp run_cli.cpp)
 target_include_directories(flexarm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flexarm_cli_lib

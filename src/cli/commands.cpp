@@ -8,7 +8,7 @@
 
 #include "cli_error.hpp"
 #include "gnuplot.hpp"
-#include "model_builder.hpp"
+#include "arm_model.hpp"
 #include "output.hpp"
 #include "plan_sampling.hpp"
 #include "report.hpp"
@@ -28,31 +28,6 @@ std::string chosen_format(const CommonOptions& common, std::initializer_list<con
     list += (list.empty() ? "" : ", ") + std::string(name);
   }
   throw UsageError("--format = '" + format + "' is invalid: allowed " + list);
-}
-
-std::string printf_string(const char* format, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, value);
-  return buffer;
-}
-
-/// The modal table for people: aligned columns, f to 4 decimals as the paper prints it.
-std::string modal_text(const ModalModel<double>& model, const Table& modal, const ArmInput& input) {
-  std::string out = "arm: " + input.source + (input.identified() ? " (identified model)" : "") + "\n";
-  out += "J = " + printf_string("%.10g", model.total_inertia()) + " kg m^2 (total inertia)\n";
-  out += " mode    beta [1/m]  omega [rad/s]      f [Hz]      phi'(0)    phi(l)/l           c_i        zeta\n";
-  for (std::size_t r = 0; r < modal.rows(); ++r) {
-    char line[256];
-    const auto field = [&](std::size_t c, const char* format) {
-      return std::isnan(modal.at(r, c)) ? std::string("-") : printf_string(format, modal.at(r, c));
-    };
-    std::snprintf(line, sizeof line, "%5d %13s %14s %11s %12s %11s %13s %11s\n", static_cast<int>(modal.at(r, 0)),
-                  field(1, "%.6f").c_str(), field(2, "%.6f").c_str(), field(3, "%.4f").c_str(),
-                  field(4, "%.6g").c_str(), field(5, "%.6g").c_str(), field(6, "%.6g").c_str(),
-                  field(7, "%.4g").c_str());
-    out += line;
-  }
-  return out;
 }
 
 /// Commits the plot (if any) then writes the main output: both or neither, as far as the system allows.
@@ -112,21 +87,19 @@ void run_modes(const CommonOptions& common) {
   check_output_path(common.output);
   check_output_path(common.plot);
   const ArmInput input = load_arm(common);
-  const ModalModel<double> model = build_model(input, common.modes);
-  const auto arm = physical_arm(input);
-  const Table modal = modal_table(model, arm);
+  const ArmModel model = build_model(input, common.modes);
 
   std::unique_ptr<AtomicFile> plot;
   if (!common.plot.empty()) {
-    if (!arm) throw UsageError("--plot draws the mode shapes, which an identified model does not have");
-    const BeamModes<double> beam(*arm, model.modes());
+    const BeamModes<double>* beam = model.beam_modes();
+    if (!beam) throw UsageError("--plot draws the mode shapes, which an identified model does not have");
     Plot shapes{"mode shapes phi_i(x)", "x [m]", "phi_i(x) [1/sqrt(kg)]", {}, false, "bottom left"};
     for (int i = 0; i < model.modes(); ++i) {
       Series series{"mode " + std::to_string(i + 1), {}, {}, "lines", ""};
       for (int k = 0; k <= 200; ++k) {
-        const double x = arm->length() * k / 200.0;
+        const double x = beam->arm().length() * k / 200.0;
         series.x.push_back(x);
-        series.y.push_back(beam[i].shape(x));
+        series.y.push_back((*beam)[i].shape(x));
       }
       shapes.series.push_back(std::move(series));
     }
@@ -135,12 +108,12 @@ void run_modes(const CommonOptions& common) {
 
   std::string content;
   if (format == "table") {
-    content = modal_text(model, modal, input);
+    content = modal_text(model, input);
   } else if (format == "csv") {
-    content = to_csv(modal);
+    content = to_csv(modal_table(model));
   } else {
     nlohmann::json document = {{"command", "modes"}, {"version", FLEXARM_VERSION}, {"arm", arm_json(input)},
-                               {"model", model_json(model, modal)}};
+                               {"model", model_json(model)}};
     content = dump(document);
   }
   finish(common, std::move(plot), content);
@@ -152,8 +125,8 @@ void run_plan(const CommonOptions& common, const PlanOptions& options) {
   check_output_path(common.plot);
   const std::vector<double> times = plan_times(options);
   const ArmInput input = load_arm(common);
-  const ModalModel<double> model = build_model(input, common.modes);
-  const Plan<double> plan = make_plan(model, options);
+  const ArmModel model = build_model(input, common.modes);
+  const Plan<double> plan = make_plan(model.modal(), options);
   const Table table = plan_table(plan, times);
 
   std::unique_ptr<AtomicFile> plot;
@@ -166,7 +139,6 @@ void run_plan(const CommonOptions& common, const PlanOptions& options) {
   if (format == "csv") {
     content = to_csv(table);
   } else {
-    const Table modal = modal_table(model, physical_arm(input));
     nlohmann::json summary = {{"duration", plan.duration()},
                               {"initial_angle", options.from_deg * kDegree},
                               {"final_angle", options.to_deg * kDegree},
@@ -177,7 +149,7 @@ void run_plan(const CommonOptions& common, const PlanOptions& options) {
                               {"peak_torque", plan.peak_torque()},
                               {"state_to_state", options.from.any() || options.to.any()}};
     nlohmann::json document = {{"command", "plan"}, {"version", FLEXARM_VERSION}, {"arm", arm_json(input)},
-                               {"model", model_json(model, modal)}, {"plan", summary},
+                               {"model", model_json(model)}, {"plan", summary},
                                {"samples", columns_json(table)}};
     content = dump(document);
   }

@@ -10,7 +10,7 @@
 
 #include "cli_error.hpp"
 #include "gnuplot.hpp"
-#include "model_builder.hpp"
+#include "arm_model.hpp"
 #include "output.hpp"
 #include "plan_sampling.hpp"
 #include "report.hpp"
@@ -176,7 +176,7 @@ void run_compare(const CommonOptions& common, const CompareCommandOptions& optio
   check_output_path(common.plot);
   check_output_path(options.curves);
   const ArmInput input = load_arm(common);
-  const ModalModel<double> model = build_model(input, common.modes);
+  const ArmModel model = build_model(input, common.modes);
 
   opt::CompareOptions compare;
   if (options.time)
@@ -196,7 +196,7 @@ void run_compare(const CommonOptions& common, const CompareCommandOptions& optio
   }
   opt::Comparison comparison;
   try {
-    comparison = opt::compare_methods(model, options.from_deg * kDegree, options.to_deg * kDegree, compare);
+    comparison = opt::compare_methods(model.modal(), options.from_deg * kDegree, options.to_deg * kDegree, compare);
   } catch (const InvalidInput& error) {
     throw UsageError(error.what());
   } catch (const std::exception& error) {  // InfeasibleLimits, LpError, NumericalLimit
@@ -211,11 +211,10 @@ void run_compare(const CommonOptions& common, const CompareCommandOptions& optio
   }
   std::string content;
   if (format == "table") {
-    content = text_table(comparison, model);
+    content = text_table(comparison, model.modal());
   } else {
-    const Table modal = modal_table(model, physical_arm(input));
     nlohmann::json document = {{"command", "compare"}, {"version", FLEXARM_VERSION}, {"arm", arm_json(input)},
-                               {"model", model_json(model, modal)}, {"comparison", comparison_json(comparison)}};
+                               {"model", model_json(model)}, {"comparison", comparison_json(comparison)}};
     content = dump(document);
   }
   // The side files first, then the main output: all or (as far as the system allows) none.

@@ -10,7 +10,7 @@
 #include "commands.hpp"
 #include "flexarm/beam_modes.hpp"
 #include "gnuplot.hpp"
-#include "model_builder.hpp"
+#include "arm_model.hpp"
 #include "output.hpp"
 #include "plan_sampling.hpp"
 
@@ -96,17 +96,16 @@ void run_figures(const CommonOptions& common, const std::string& folder) {
   if (common.output != "-" || !common.plot.empty()) throw UsageError("figures writes into --out DIR; -o and --plot do not apply");
   if (folder.empty()) throw UsageError("--out needs a folder");
   const ArmInput input = load_arm(common);
-  const auto arm = physical_arm(input);
-  if (!arm) throw UsageError("figures needs a physical arm (the stroboscopic views draw the mode shapes)");
+  if (!physical_arm(input)) throw UsageError("figures needs a physical arm (the stroboscopic views draw the mode shapes)");
   const int n = model_modes(input, common.modes);
 
   PlanOptions slow;  // the paper's move: 90 deg in T = 2 s
   PlanOptions fast = slow;
   fast.time = 1;
-  const ModalModel<double> model = build_model(input, n);
-  const BeamModes<double> beam(*arm, n);
-  const Plan<double> plan = make_plan(model, slow);
-  const Plan<double> plan_fast = make_plan(model, fast);
+  const ArmModel model = build_model(input, n);
+  const BeamModes<double>& beam = *model.beam_modes();
+  const Plan<double> plan = make_plan(model.modal(), slow);
+  const Plan<double> plan_fast = make_plan(model.modal(), fast);
   const Table main = plan_table(plan, plan_times(slow));
   const Table quick = plan_table(plan_fast, plan_times(fast));
   const std::string modes_label = " (n_e = " + std::to_string(n) + ")";
@@ -148,7 +147,7 @@ void run_figures(const CommonOptions& common, const std::string& folder) {
     joint.columns = {"t"};
     std::vector<Table> runs;
     for (int modes : {1, 3, 5}) {
-      const Plan<double> p = make_plan(build_model(input, modes), slow);
+      const Plan<double> p = make_plan(modes == n ? model.modal() : build_model(input, modes).modal(), slow);
       runs.push_back(plan_table(p, plan_times(slow)));
       torque.columns.push_back("tau_ne" + std::to_string(modes));
       joint.columns.push_back("theta_c_ne" + std::to_string(modes));

@@ -9,10 +9,9 @@
 #include "flexarm/planner.hpp"
 #include "instantiations.hpp"
 #include "table.hpp"
+#include "units.hpp"
 
 namespace flexarm::cli {
-
-constexpr double kDegree = 0.017453292519943295769236907684886;  ///< pi / 180
 
 /// The plan of `options` for `model`: rest-to-rest, or state-to-state when a boundary flag is given.
 /// @throws UsageError for a value of the command line out of range, Failure when the plan cannot be computed.

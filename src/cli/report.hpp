@@ -1,25 +1,33 @@
 /// @file
-/// The JSON documents of --format json (nlohmann-json), and the modal table.
+/// The reports: the modal table (as numbers, and as text for people), and the JSON documents of --format json
+/// (nlohmann-json).
 #pragma once
 
 #include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 
-#include "flexarm/modal_model.hpp"
+#include "arm_model.hpp"
 #include "parameters.hpp"
 #include "table.hpp"
 
 namespace flexarm::cli {
 
+/// `value` as the printf `format` (one conversion) writes it: the text tables' fields.
+std::string printf_string(const char* format, double value);
+
 /// One row per mode: index, beta_i (NaN for an identified model), omega_i, f_i, phi_i'(0), phi_i(l)/l, c_i, zeta_i.
-Table modal_table(const ModalModel<double>& model, const std::optional<ArmParameters<double>>& arm);
+Table modal_table(const ArmModel& model);
+
+/// The modal table for people (`flexarm modes`): the arm's source, J, then aligned columns, f to 4 decimals as the
+/// paper prints it.
+std::string modal_text(const ArmModel& model, const ArmInput& input);
 
 /// {"source": ..., "parameters": {key: value or list}}.
 nlohmann::json arm_json(const ArmInput& input);
 
 /// {"total_inertia": J, "modes": [{index, beta, omega, frequency_hz, input_gain, tip_gain, output_coefficient, damping}]}.
-nlohmann::json model_json(const ModalModel<double>& model, const Table& modal);
+nlohmann::json model_json(const ArmModel& model);
 
 /// A table as {"column": [values...]}.
 nlohmann::json columns_json(const Table& table);

@@ -9,7 +9,7 @@
 #include "flexarm/simulation/residual.hpp"
 #include "flexarm/simulation/simulator.hpp"
 #include "gnuplot.hpp"
-#include "model_builder.hpp"
+#include "arm_model.hpp"
 #include "output.hpp"
 #include "plan_sampling.hpp"
 #include "report.hpp"
@@ -112,11 +112,12 @@ void run_simulate(const CommonOptions& common, const PlanOptions& options, const
   check_output_path(common.plot);
   const std::vector<double> times = plan_times(options, sim.settle);
   const ArmInput input = load_arm(common);
-  const ModalModel<double> model = build_model(input, common.modes);
-  const Plan<double> plan = make_plan(model, options);
+  const ArmModel model = build_model(input, common.modes);
+  const Plan<double> plan = make_plan(model.modal(), options);
 
   const ArmInput plant_description = plant_input(input, sim);
-  const ModalModel<double> plant = build_model(plant_description, sim.plant_modes ? sim.plant_modes : std::optional<int>(model.modes()));
+  const ArmModel plant_model = build_model(plant_description, sim.plant_modes ? sim.plant_modes : std::optional<int>(model.modes()));
+  const ModalModel<double>& plant = plant_model.modal();
   const simulation::PlantState initial = initial_state(plan, plant.modes(), sim);
 
   simulation::SimulationOptions settings;
@@ -172,8 +173,8 @@ void run_simulate(const CommonOptions& common, const PlanOptions& options, const
         {"command", "simulate"},
         {"version", FLEXARM_VERSION},
         {"arm", arm_json(input)},
-        {"model", model_json(model, modal_table(model, physical_arm(input)))},
-        {"plant", model_json(plant, modal_table(plant, physical_arm(plant_description)))},
+        {"model", model_json(model)},
+        {"plant", model_json(plant_model)},
         {"plan", {{"duration", plan.duration()}, {"degree", plan.degree()}, {"peak_torque", plan.peak_torque()}}},
         {"control", {{"kp", sim.kp}, {"kd", sim.kd}}},
         {"residual", residual}};

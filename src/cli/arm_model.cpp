@@ -1,16 +1,15 @@
-#include "model_builder.hpp"
+#include "arm_model.hpp"
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "cli_error.hpp"
-#include "instantiations.hpp"
 #include "flexarm/error.hpp"
+#include "units.hpp"
 
 namespace flexarm::cli {
 namespace {
-
-constexpr double two_pi = 6.283185307179586476925286766559;
 
 /// Throws the problem with `key` as a usage error or a failure, by where its value came from.
 [[noreturn]] void reject(const ArmInput& input, const std::string& key, const std::string& message) {
@@ -19,7 +18,25 @@ constexpr double two_pi = 6.283185307179586476925286766559;
   throw Failure(value.where + ": " + message);
 }
 
+using Vector = ModalModel<double>::Vector;
+
+/// J, omega_i, phi_i'(0) (eq. (3)) and phi_i(l)/l (eq. (5)) of beam modes already computed, as
+/// ModalModel::from_arm takes them.
+ModalModel<double> modal_model_of(const BeamModes<double>& beam, const std::optional<Vector>& damping) {
+  const int n = beam.count();
+  Vector frequencies(n), input_gains(n), tip_gains(n);
+  for (int i = 0; i < n; ++i) {
+    frequencies(i) = beam[i].frequency;
+    input_gains(i) = beam[i].base_slope();
+    tip_gains(i) = beam[i].tip_value() / beam.arm().length();
+  }
+  return ModalModel<double>(beam.total_inertia(), frequencies, input_gains, tip_gains, damping);
+}
+
 }  // namespace
+
+ArmModel::ArmModel(BeamModes<double> beam, const std::optional<Vector>& damping)
+    : beam_(std::move(beam)), modal_(modal_model_of(*beam_, damping)) {}
 
 int model_modes(const ArmInput& input, std::optional<int> modes) {
   if (modes && *modes < 1) throw UsageError("--modes = " + std::to_string(*modes) + " is invalid: allowed at least 1");
@@ -33,9 +50,8 @@ int model_modes(const ArmInput& input, std::optional<int> modes) {
   return modes.value_or(listed);
 }
 
-ModalModel<double> build_model(const ArmInput& input, std::optional<int> modes) {
+ArmModel build_model(const ArmInput& input, std::optional<int> modes) {
   const int n = model_modes(input, modes);
-  using Vector = ModalModel<double>::Vector;
 
   std::optional<Vector> damping;
   if (input.has("damping")) {
@@ -48,7 +64,7 @@ ModalModel<double> build_model(const ArmInput& input, std::optional<int> modes) 
   }
 
   try {
-    if (const auto arm = physical_arm(input)) return ModalModel<double>::from_arm(*arm, n, damping);
+    if (const auto arm = physical_arm(input)) return ArmModel(BeamModes<double>(*arm, n), damping);
 
     for (const char* key : {"total_inertia", "frequencies_hz", "input_gains"})
       if (!input.has(key))
@@ -74,8 +90,8 @@ ModalModel<double> build_model(const ArmInput& input, std::optional<int> modes) 
     }
     std::optional<Vector> tips;
     if (input.has("tip_gains")) tips = list("tip_gains");
-    return ModalModel<double>(input.values.at("total_inertia").values.front(), Vector(two_pi * hertz), list("input_gains"),
-                              tips, damping);
+    return ArmModel(ModalModel<double>(input.values.at("total_inertia").values.front(), Vector(kTwoPi * hertz),
+                                       list("input_gains"), tips, damping));
   } catch (const InvalidInput& error) {
     if (error.field() == "modes") throw UsageError(std::string(error.what()) + " (from --modes)");
     rethrow_invalid(input, error.field(), error.what());
