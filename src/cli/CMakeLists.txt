@@ -11,15 +11,15 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)
 
 add_library(flexarm_cli_lib STATIC
-  parameters.cpp arm_model.cpp table.cpp output.cpp gnuplot.cpp report.cpp plan_sampling.cpp
-  commands.cpp simulate.cpp figures.cpp run_cli.cpp)
+  parameters.cpp arm_model.cpp instantiations.cpp table.cpp output.cpp gnuplot.cpp report.cpp plan_sampling.cpp
+  commands.cpp modes.cpp plan.cpp simulate.cpp figures.cpp run_cli.cpp)
 target_include_directories(flexarm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flexarm_cli_lib
   PUBLIC flexarm::flexarm flexarm::simulation nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp CLI11::CLI11 flexarm_warnings)
-# `compare` and `plan --profile` (compare_command.cpp); `compare` only with flexarm::optimization.
-target_sources(flexarm_cli_lib PRIVATE compare_command.cpp)
+# `compare` only with flexarm::optimization, whose FLEXARM_OPTIMIZATION_HAS_COMPARE puts it in run_cli.cpp's table.
 if(TARGET flexarm_optimization)
+  target_sources(flexarm_cli_lib PRIVATE compare_command.cpp)
   target_link_libraries(flexarm_cli_lib PUBLIC flexarm::optimization)  # PUBLIC: its FLEXARM_OPTIMIZATION_HAS_COMPARE too
 endif()
 # The default arm: the source tree's file if it is there at run time, else flexarm::paper_arm().

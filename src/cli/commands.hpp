@@ -1,8 +1,9 @@
 /// @file
-/// The subcommands, independent of the argument parser: main.cpp fills these options from the command
+/// The subcommands, independent of the argument parser: run_cli.cpp fills these options from the command
 /// line and calls run_*(), which write their output and throw cli::Error on any problem.
 #pragma once
 
+#include <initializer_list>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -25,9 +26,6 @@ struct CommonOptions {
   std::ostream* err = &std::cerr;                        ///< "standard error" (run_cli's stream)
 };
 
-/// The arm description: the file (or default) with the flags applied.
-ArmInput load_arm(const CommonOptions& options);
-
 /// A boundary state of a state-to-state plan, as given on the command line (angles in degrees).
 struct BoundaryFlags {
   std::optional<double> rate_deg;                    ///< theta' [deg/s]
@@ -44,7 +42,7 @@ struct PlanOptions {
   int robust = 1;        ///< m
   double rate = 1000;    ///< [Hz]
   BoundaryFlags from, to;  ///< non-rest boundary states (a state-to-state plan)
-  std::string profile = "polynomial";  ///< or "bang-coast-bang" (plan --profile; compare_command.cpp)
+  std::string profile = "polynomial";  ///< or "bang-coast-bang" (plan --profile)
   double transition = 0.1, coast = 0;  ///< bang-coast-bang shape (fractions of T)
   bool shape_given = false;            ///< --transition or --coast on the command line (they need bang-coast-bang)
 };
@@ -61,6 +59,10 @@ struct SimulateOptions {
   double settle = 1;                     ///< simulated time after T [s]
   std::optional<double> torque_limit;    ///< actuator saturation [N m]
 };
+
+/// --format's value checked against the command's formats: `format`, or the first allowed when it is empty.
+/// @throws UsageError naming the allowed formats.
+std::string chosen_format(const std::string& format, std::initializer_list<const char*> allowed);
 
 void run_modes(const CommonOptions& common);
 void run_plan(const CommonOptions& common, const PlanOptions& options);

@@ -1,53 +1,28 @@
 // flexarm compare: the comparison table (text or JSON), the residual-vs-frequency-error curves (CSV, SVG).
+// Built with flexarm::optimization only (src/cli/CMakeLists.txt).
 #include "compare_command.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <cmath>
 #include <cstdio>
+#include <flexarm/optimization/compare.hpp>
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "arm_model.hpp"
 #include "cli_error.hpp"
 #include "gnuplot.hpp"
-#include "arm_model.hpp"
 #include "output.hpp"
-#include "plan_sampling.hpp"
 #include "report.hpp"
 #include "table.hpp"
-
-#ifndef FLEXARM_VERSION
-#define FLEXARM_VERSION "unknown"
-#endif
-
-namespace flexarm::cli {
-
-void add_profile_options(CLI::App& app, PlanOptions& plan) {
-  app.add_option("--profile", plan.profile, "design output: polynomial (default) or bang-coast-bang")
-      ->check(CLI::IsMember({"polynomial", "bang-coast-bang"}))->type_name("NAME");
-  const auto note_shape = [&plan](const std::string&) { plan.shape_given = true; };
-  app.add_option("--transition", plan.transition,
-                 "bang-coast-bang: each of the four transitions, fraction of T in (0, 0.25] (default 0.1)")
-      ->type_name("X")->each(note_shape);
-  app.add_option("--coast", plan.coast, "bang-coast-bang: coast phase, fraction of T (default 0)")
-      ->type_name("X")->each(note_shape);
-}
-
-}  // namespace flexarm::cli
-
-#ifdef FLEXARM_OPTIMIZATION_HAS_COMPARE
-#include <flexarm/optimization/compare.hpp>
+#include "units.hpp"
+#include "version.hpp"
 
 namespace flexarm::cli {
 namespace {
 
 namespace opt = flexarm::optimization;
-
-std::string printf_string(const char* format, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, value);
-  return buffer;
-}
 
 std::string text_table(const opt::Comparison& comparison, const ModalModel<double>& model) {
   std::string out;
@@ -167,15 +142,13 @@ void add_compare_options(CLI::App& app, CompareCommandOptions& options) {
 }
 
 void run_compare(const CommonOptions& common, const CompareCommandOptions& options) {
-  const std::string format = common.format.empty() ? "table" : common.format;
-  if (format != "table" && format != "json")
-    throw UsageError("--format = '" + format + "' is invalid: allowed table, json");
+  const std::string format = chosen_format(common.format, {"table", "json"});
   if (!std::isfinite(options.from_deg) || !std::isfinite(options.to_deg) || options.from_deg == options.to_deg)
     throw UsageError("--from and --to must be finite and different angles [deg]");
   check_output_path(common.output);
   check_output_path(common.plot);
   check_output_path(options.curves);
-  const ArmInput input = load_arm(common);
+  const ArmInput input = load_arm(common.params_file, common.overrides);
   const ArmModel model = build_model(input, common.modes);
 
   opt::CompareOptions compare;
@@ -217,19 +190,7 @@ void run_compare(const CommonOptions& common, const CompareCommandOptions& optio
                                {"model", model_json(model)}, {"comparison", comparison_json(comparison)}};
     content = dump(document);
   }
-  // The side files first, then the main output: all or (as far as the system allows) none.
-  if (common.output.empty() || common.output == "-" || is_special(common.output)) {
-    if (plot) plot->commit();
-    if (curves) curves->commit();
-    write_output(common.output, content, *common.out);
-    return;
-  }
-  AtomicFile file(common.output);
-  file.write(content);
-  if (plot) plot->commit();
-  if (curves) curves->commit();
-  file.commit();
+  write_outputs(common.output, content, *common.out, {plot.get(), curves.get()});
 }
 
 }  // namespace flexarm::cli
-#endif  // FLEXARM_OPTIMIZATION_HAS_COMPARE

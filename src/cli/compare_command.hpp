@@ -1,6 +1,6 @@
 /// @file
-/// `flexarm compare` (issue 6): flexarm's profiles against ZV, ZVD and EI shaping on one arm and one move, as a
-/// table or JSON, with the residual-vs-frequency-error curves as CSV and SVG; and the `plan --profile` flags.
+/// `flexarm compare`: flexarm's profiles against ZV, ZVD and EI shaping on one arm and one move, as a
+/// table or JSON, with the residual-vs-frequency-error curves as CSV and SVG.
 /// Registered from run_cli.cpp; needs flexarm::optimization.
 #pragma once
 
@@ -31,8 +31,5 @@ struct CompareCommandOptions {
 void add_compare_options(CLI::App& app, CompareCommandOptions& options);
 /// @throws UsageError, Failure.
 void run_compare(const CommonOptions& common, const CompareCommandOptions& options);
-
-/// `plan --profile polynomial|bang-coast-bang --transition X --coast X` into PlanOptions.
-void add_profile_options(CLI::App& app, PlanOptions& plan);
 
 }  // namespace flexarm::cli

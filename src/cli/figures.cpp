@@ -95,7 +95,7 @@ void run_figures(const CommonOptions& common, const std::string& folder) {
   if (!common.format.empty() && common.format != "csv") throw UsageError("figures writes CSV only (--format csv)");
   if (common.output != "-" || !common.plot.empty()) throw UsageError("figures writes into --out DIR; -o and --plot do not apply");
   if (folder.empty()) throw UsageError("--out needs a folder");
-  const ArmInput input = load_arm(common);
+  const ArmInput input = load_arm(common.params_file, common.overrides);
   if (!physical_arm(input)) throw UsageError("figures needs a physical arm (the stroboscopic views draw the mode shapes)");
   const int n = model_modes(input, common.modes);
 

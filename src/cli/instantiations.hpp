@@ -1,5 +1,5 @@
 /// @file
-/// The library templates the tool uses, instantiated once (in plan_sampling.cpp) rather than in every
+/// The library templates the tool uses, instantiated once (in instantiations.cpp) rather than in every
 /// translation unit: this keeps the build of the tool short.
 #pragma once
 

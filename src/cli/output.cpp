@@ -98,6 +98,8 @@ void AtomicFile::commit() {
   committed_ = true;
 }
 
+bool written_in_place(const std::string& path) { return path.empty() || path == "-" || is_special(path); }
+
 void write_output(const std::string& path, std::string_view content, std::ostream& standard_output) {
   if (path.empty() || path == "-") {
     standard_output.write(content.data(), static_cast<std::streamsize>(content.size()));
@@ -123,6 +125,23 @@ void write_output(const std::string& path, std::string_view content, std::ostrea
   }
   AtomicFile file(path);
   file.write(content);
+  file.commit();
+}
+
+void write_outputs(const std::string& path, std::string_view content, std::ostream& standard_output,
+                   std::initializer_list<AtomicFile*> side_files) {
+  const auto commit_side_files = [&side_files] {
+    for (AtomicFile* file : side_files)
+      if (file) file->commit();
+  };
+  if (written_in_place(path)) {
+    commit_side_files();
+    write_output(path, content, standard_output);
+    return;
+  }
+  AtomicFile file(path);  // the main output complete in its temporary before any side file is committed
+  file.write(content);
+  commit_side_files();
   file.commit();
 }
 

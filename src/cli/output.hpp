@@ -4,6 +4,7 @@
 /// destination is neither created nor truncated.
 #pragma once
 
+#include <initializer_list>
 #include <iosfwd>
 #include <string>
 #include <string_view>
@@ -42,9 +43,19 @@ class AtomicFile {
 /// such a destination is written in place, never replaced.
 bool is_special(const std::string& path);
 
+/// True when `path` is written in place rather than through a temporary file: standard output ("-" or empty)
+/// or a special file.
+bool written_in_place(const std::string& path);
+
 /// Writes `content` to `path` atomically (a special file: in place), or to `standard_output` (flushed) when
 /// `path` is "-" or empty.
 /// @throws Failure on error.
 void write_output(const std::string& path, std::string_view content, std::ostream& standard_output);
+
+/// A command's outputs together: `content` to `path` as write_output() does, and the side files (plots, curve
+/// tables; null: not asked for), each already complete in its temporary, committed just before the main output
+/// is. All are written or, as far as the system allows, none. @throws Failure on error.
+void write_outputs(const std::string& path, std::string_view content, std::ostream& standard_output,
+                   std::initializer_list<AtomicFile*> side_files);
 
 }  // namespace flexarm::cli

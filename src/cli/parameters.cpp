@@ -40,6 +40,12 @@ const KeySpec* find_key(const std::string& name) {
   return nullptr;
 }
 
+std::string flag_of_key(const std::string& key) {
+  std::string flag = "--" + key;
+  std::replace(flag.begin(), flag.end(), '_', '-');
+  return flag;
+}
+
 std::string nearest(const std::string& word, const std::vector<std::string>& candidates) {
   std::string best;
   std::size_t best_distance = std::string::npos;
@@ -74,9 +80,7 @@ bool ArmInput::identified() const {
 }
 
 void ArmInput::set_from_flag(const std::string& key, std::vector<double> numbers) {
-  std::string flag = "--" + key;
-  std::replace(flag.begin(), flag.end(), '_', '-');
-  values[key] = ParameterValue{std::move(numbers), true, flag};
+  values[key] = ParameterValue{std::move(numbers), true, flag_of_key(key)};
 }
 
 namespace {
@@ -181,6 +185,30 @@ ArmInput default_arm_input() {
   set("hub_inertia", data.hub_inertia);
   set("payload_mass", data.payload_mass);
   set("payload_inertia", data.payload_inertia);
+  return input;
+}
+
+ArmInput load_arm(const std::string& params_file, const std::map<std::string, std::vector<double>>& flags) {
+  ArmInput input;
+  bool identified_flags = false;
+  for (const auto& [key, values] : flags) {
+    const KeySpec* spec = find_key(key);
+    if (spec && spec->kind == KeyKind::identified) identified_flags = true;
+  }
+  if (!params_file.empty()) {
+    input = read_parameter_file(params_file);
+  } else if (identified_flags) {
+    input.source = "command line";
+  } else {
+    input = default_arm_input();
+  }
+  for (const auto& [key, values] : flags) {
+    const KeySpec* spec = find_key(key);
+    const std::string flag = flag_of_key(key);
+    if (spec && !spec->is_list && values.size() != 1) throw UsageError(flag + " takes one number");
+    if (values.empty()) throw UsageError(flag + " needs at least one number");
+    input.set_from_flag(key, values);
+  }
   return input;
 }
 

@@ -31,6 +31,9 @@ const std::vector<KeySpec>& parameter_keys();
 /// The key of that name, or nullptr.
 const KeySpec* find_key(const std::string& name);
 
+/// A key's command-line flag: "--payload-mass" for payload_mass.
+std::string flag_of_key(const std::string& key);
+
 /// The candidate nearest to `word` by edit distance (ties: the first); empty if there are no candidates.
 std::string nearest(const std::string& word, const std::vector<std::string>& candidates);
 
@@ -64,6 +67,11 @@ ArmInput parse_parameters(const std::string& text, const std::string& path);
 /// The default arm: the file embedded at build time (data/paper_arm.yaml) if it is there, else the
 /// built-in flexarm::paper_arm() values.
 ArmInput default_arm_input();
+
+/// A command's arm: the parameter file (empty: the default arm, or nothing when the flags give identified keys),
+/// with the keys given as flags set over it. @throws UsageError for a flag without its count of numbers, and as
+/// read_parameter_file() does.
+ArmInput load_arm(const std::string& params_file, const std::map<std::string, std::vector<double>>& flags);
 
 /// The physical arm, when the input describes one. @throws UsageError/Failure naming the field.
 std::optional<ArmParameters<double>> physical_arm(const ArmInput& input);

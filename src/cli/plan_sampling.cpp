@@ -1,13 +1,10 @@
 #include "plan_sampling.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "cli_error.hpp"
 #include "flexarm/bang_coast_bang.hpp"
-
-template class flexarm::Plan<double>;
-template class flexarm::BeamModes<double>;
-template class flexarm::ModalModel<double>;
 
 namespace flexarm::cli {
 namespace {
@@ -115,6 +112,14 @@ std::vector<double> plan_times(const PlanOptions& options, double extra_time) {
   if (!(samples <= 5e7))
     throw UsageError("--time x --rate asks for " + std::to_string(samples) + " samples: at most 50 million");
   return sample_times(options.time + extra_time, options.rate);
+}
+
+std::vector<double> sample_times(double duration, double rate) {
+  const double last = std::round(duration * rate);
+  if (!(last >= 0) || last > 1e9) throw std::invalid_argument("the sample grid is too large");
+  std::vector<double> times(static_cast<std::size_t>(last) + 1);
+  for (std::size_t k = 0; k < times.size(); ++k) times[k] = static_cast<double>(k) / rate;
+  return times;
 }
 
 }  // namespace flexarm::cli

@@ -1,5 +1,5 @@
 /// @file
-/// Planning from command-line options, and a plan sampled on the rate grid as a table (the CSV's columns).
+/// Planning from command-line options, the sample grid, and a plan sampled on it as a table (the CSV's columns).
 #pragma once
 
 #include <string>
@@ -25,5 +25,8 @@ Table plan_table(const Plan<double>& plan, const std::vector<double>& times);
 
 /// The sample grid of `options` (t = k / rate up to round(T rate)), with a clear error when too large.
 std::vector<double> plan_times(const PlanOptions& options, double extra_time = 0);
+
+/// The sample grid t_k = k / rate, k = 0 .. round(duration * rate), both ends included.
+std::vector<double> sample_times(double duration, double rate);
 
 }  // namespace flexarm::cli

@@ -1,5 +1,6 @@
-// The flexarm command-line tool as a function: argument parsing (CLI11) and error reporting. The work is in
-// commands.cpp; main.cpp only calls run_cli() with the process's streams.
+// The flexarm command-line tool as a function: the table of subcommands, their flags (CLI11), and error
+// reporting. Each subcommand's work is in its own file (modes.cpp, plan.cpp, simulate.cpp, figures.cpp,
+// compare_command.cpp); main.cpp only calls run_cli() with the process's streams.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -13,10 +14,7 @@
 #include "cli_error.hpp"
 #include "commands.hpp"
 #include "compare_command.hpp"
-
-#ifndef FLEXARM_VERSION
-#define FLEXARM_VERSION "unknown"
-#endif
+#include "version.hpp"
 
 namespace cli = flexarm::cli;
 
@@ -57,8 +55,7 @@ void add_common(CLI::App& app, cli::CommonOptions& common, ParameterFlags& flags
   app.add_option("--params", common.params_file, "YAML parameter file (default: the paper's arm, data/paper_arm.yaml)")
       ->type_name("FILE");
   for (const auto& key : cli::parameter_keys()) {
-    std::string flag = std::string("--") + key.name;
-    std::replace(flag.begin(), flag.end(), '_', '-');
+    const std::string flag = cli::flag_of_key(key.name);
     CLI::Option* option = key.is_list ? app.add_option(flag, flags.lists[key.name], key.description)->delimiter(',')->type_name("LIST")
                                       : app.add_option(flag, flags.scalars[key.name], key.description)->type_name("X");
     option->group("Arm parameters (override the file)");
@@ -89,6 +86,102 @@ void add_plan_options(CLI::App& app, cli::PlanOptions& plan) {
   app.add_option("--to-deflection", plan.to.deflection, "final deflections delta_i")->delimiter(',')->group(group)->type_name("LIST");
   app.add_option("--to-deflection-rate", plan.to.deflection_rate, "final deflection rates delta_i'")->delimiter(',')->group(group)->type_name("LIST");
 }
+
+void add_profile_options(CLI::App& app, cli::PlanOptions& plan) {
+  app.add_option("--profile", plan.profile, "design output: polynomial (default) or bang-coast-bang")
+      ->check(CLI::IsMember({"polynomial", "bang-coast-bang"}))->type_name("NAME");
+  const auto note_shape = [&plan](const std::string&) { plan.shape_given = true; };
+  app.add_option("--transition", plan.transition,
+                 "bang-coast-bang: each of the four transitions, fraction of T in (0, 0.25] (default 0.1)")
+      ->type_name("X")->each(note_shape);
+  app.add_option("--coast", plan.coast, "bang-coast-bang: coast phase, fraction of T (default 0)")
+      ->type_name("X")->each(note_shape);
+}
+
+void add_simulate_options(CLI::App& app, cli::SimulateOptions& sim) {
+  const char* plant = "Plant (the simulated arm)";
+  app.add_option("--plant-modes", sim.plant_modes, "modes of the simulated arm (default: --modes)")
+      ->check(CLI::Range(1, 64))->group(plant)->type_name("N");
+  app.add_option("--stiffness-scale", sim.stiffness_scale, "plant EI / model EI (default 1)")
+      ->check(positive)->group(plant)->type_name("X");
+  app.add_option("--payload-scale", sim.payload_scale, "plant payload (Mp, Jp) / model payload (default 1)")
+      ->check(non_negative)->group(plant)->type_name("X");
+  app.add_option("--plant-damping", sim.plant_damping, "plant damping ratios zeta_i (one for all, or one per mode)")
+      ->delimiter(',')->group(plant)->type_name("LIST");
+  app.add_option("--initial-angle", sim.initial_angle_deg, "plant initial angle [deg] (default --from)")->group(plant)->type_name("DEG");
+  app.add_option("--initial-rate", sim.initial_rate_deg, "plant initial rate [deg/s] (default 0)")->group(plant)->type_name("DEG/S");
+  app.add_option("--initial-deflection", sim.initial_deflection, "plant initial deflections delta_i")
+      ->delimiter(',')->group(plant)->type_name("LIST");
+  app.add_option("--initial-deflection-rate", sim.initial_deflection_rate, "plant initial deflection rates")
+      ->delimiter(',')->group(plant)->type_name("LIST");
+  const char* control = "Control";
+  app.add_option("--kp", sim.kp, "joint PD gain k_p of eq. (15) [N m/rad] (default 0: feedforward only)")
+      ->check(non_negative)->group(control)->type_name("KP");
+  app.add_option("--kd", sim.kd, "joint PD gain k_d of eq. (15) [N m s/rad] (default 0)")
+      ->check(non_negative)->group(control)->type_name("KD");
+  app.add_option("--settle", sim.settle, "time simulated after T, for the residual vibration [s] (default 1)")
+      ->check(non_negative)->group(control)->type_name("S");
+  app.add_option("--torque-limit", sim.torque_limit, "actuator saturation |tau| <= LIMIT [N m]")
+      ->check(positive)->group(control)->type_name("LIMIT");
+}
+
+/// What the command line sets for one subcommand: each subcommand has its own, as CLI11 binds every flag to a
+/// variable.
+struct CommandLine {
+  cli::CommonOptions common;
+  ParameterFlags parameters;
+  cli::PlanOptions plan;
+  cli::SimulateOptions simulate;
+  std::string folder;  ///< figures --out
+  cli::CompareCommandOptions compare;
+};
+
+/// A subcommand: its name and help, the flags it takes besides the common ones, and what it runs once parsed.
+struct Subcommand {
+  const char* name;
+  const char* summary;
+  const char* format_help;
+  const char* footer;
+  void (*add_options)(CLI::App& app, CommandLine& line);
+  void (*run)(const CommandLine& line);
+};
+
+const Subcommand kSubcommands[] = {
+    {"modes", "the modal table: beta_i, omega_i, f_i, phi_i'(0), phi_i(l)/l, c_i and J", "table (default), csv or json",
+     "Example: flexarm modes --modes 5 --payload-mass 0.2",
+     [](CLI::App&, CommandLine&) {}, [](const CommandLine& line) { cli::run_modes(line.common); }},
+    {"plan", "the rest-to-rest (or state-to-state) plan sampled at a rate, as CSV",
+     "csv (default) or json (summary, modal data and samples)",
+     "CSV columns: t,tau,y,theta,theta_dot,theta_c,theta_c_dot,y_tip,delta_1..delta_N,delta_dot_1..delta_dot_N\n"
+     "Example: flexarm plan --to 45 --time 1 --rate 10000 -o move.csv --plot move.svg",
+     [](CLI::App& app, CommandLine& line) {
+       add_plan_options(app, line.plan);
+       add_profile_options(app, line.plan);
+     },
+     [](const CommandLine& line) { cli::run_plan(line.common, line.plan); }},
+    {"simulate", "the plan run through the CVODE simulator, with residual vibration after T",
+     "csv (default) or json (summary and modal data)",
+     "The residual summary goes to stderr (to stdout when -o is given).\n"
+     "Example: flexarm simulate --plant-modes 6 --stiffness-scale 0.9 --kp 20 --kd 1 -o run.csv",
+     [](CLI::App& app, CommandLine& line) {
+       add_plan_options(app, line.plan);
+       add_simulate_options(app, line.simulate);
+     },
+     [](const CommandLine& line) { cli::run_simulate(line.common, line.plan, line.simulate); }},
+    {"figures", "the data and SVG plots of the paper's Figs. 1-10", "csv (the only format)",
+     "Example: flexarm figures --out figures/",
+     [](CLI::App& app, CommandLine& line) {
+       app.add_option("--out", line.folder, "folder for fig01_*.csv/.svg .. fig10_*.csv/.svg (created if missing)")
+           ->required()->type_name("DIR");
+     },
+     [](const CommandLine& line) { cli::run_figures(line.common, line.folder); }},
+#ifdef FLEXARM_OPTIMIZATION_HAS_COMPARE  // compare_command.cpp is built with flexarm::optimization only
+    {"compare", "flexarm's profiles against ZV/ZVD/EI input shaping: time or peak, RMS, residual vibration",
+     "table (default) or json", "Example: flexarm compare --torque-limit 1 --curves residual.csv --plot residual.svg",
+     [](CLI::App& app, CommandLine& line) { cli::add_compare_options(app, line.compare); },
+     [](const CommandLine& line) { cli::run_compare(line.common, line.compare); }},
+#endif
+};
 
 void collect(const ParameterFlags& flags, cli::CommonOptions& common) {
   for (const auto& [name, option] : flags.options) {
@@ -135,68 +228,16 @@ int cli::run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   app.require_subcommand(1);
   app.footer(kExamples);
 
-  cli::CommonOptions modes_common, plan_common, simulate_common, figures_common;
-  ParameterFlags modes_flags, plan_flags, simulate_flags, figures_flags;
-  cli::PlanOptions plan_options, simulate_plan;
-  cli::SimulateOptions simulate_options;
-  std::string figures_folder;
-
-  CLI::App* modes = app.add_subcommand("modes", "the modal table: beta_i, omega_i, f_i, phi_i'(0), phi_i(l)/l, c_i and J");
-  add_common(*modes, modes_common, modes_flags, "table (default), csv or json");
-  modes->footer("Example: flexarm modes --modes 5 --payload-mass 0.2");
-
-  CLI::App* plan = app.add_subcommand("plan", "the rest-to-rest (or state-to-state) plan sampled at a rate, as CSV");
-  add_common(*plan, plan_common, plan_flags, "csv (default) or json (summary, modal data and samples)");
-  add_plan_options(*plan, plan_options);
-  cli::add_profile_options(*plan, plan_options);
-  plan->footer("CSV columns: t,tau,y,theta,theta_dot,theta_c,theta_c_dot,y_tip,delta_1..delta_N,delta_dot_1..delta_dot_N\n"
-               "Example: flexarm plan --to 45 --time 1 --rate 10000 -o move.csv --plot move.svg");
-
-  CLI::App* simulate = app.add_subcommand("simulate", "the plan run through the CVODE simulator, with residual vibration after T");
-  add_common(*simulate, simulate_common, simulate_flags, "csv (default) or json (summary and modal data)");
-  add_plan_options(*simulate, simulate_plan);
-  const char* plant = "Plant (the simulated arm)";
-  simulate->add_option("--plant-modes", simulate_options.plant_modes, "modes of the simulated arm (default: --modes)")
-      ->check(CLI::Range(1, 64))->group(plant)->type_name("N");
-  simulate->add_option("--stiffness-scale", simulate_options.stiffness_scale, "plant EI / model EI (default 1)")
-      ->check(positive)->group(plant)->type_name("X");
-  simulate->add_option("--payload-scale", simulate_options.payload_scale, "plant payload (Mp, Jp) / model payload (default 1)")
-      ->check(non_negative)->group(plant)->type_name("X");
-  simulate->add_option("--plant-damping", simulate_options.plant_damping, "plant damping ratios zeta_i (one for all, or one per mode)")
-      ->delimiter(',')->group(plant)->type_name("LIST");
-  simulate->add_option("--initial-angle", simulate_options.initial_angle_deg, "plant initial angle [deg] (default --from)")->group(plant)->type_name("DEG");
-  simulate->add_option("--initial-rate", simulate_options.initial_rate_deg, "plant initial rate [deg/s] (default 0)")->group(plant)->type_name("DEG/S");
-  simulate->add_option("--initial-deflection", simulate_options.initial_deflection, "plant initial deflections delta_i")
-      ->delimiter(',')->group(plant)->type_name("LIST");
-  simulate->add_option("--initial-deflection-rate", simulate_options.initial_deflection_rate, "plant initial deflection rates")
-      ->delimiter(',')->group(plant)->type_name("LIST");
-  const char* control = "Control";
-  simulate->add_option("--kp", simulate_options.kp, "joint PD gain k_p of eq. (15) [N m/rad] (default 0: feedforward only)")
-      ->check(non_negative)->group(control)->type_name("KP");
-  simulate->add_option("--kd", simulate_options.kd, "joint PD gain k_d of eq. (15) [N m s/rad] (default 0)")
-      ->check(non_negative)->group(control)->type_name("KD");
-  simulate->add_option("--settle", simulate_options.settle, "time simulated after T, for the residual vibration [s] (default 1)")
-      ->check(non_negative)->group(control)->type_name("S");
-  simulate->add_option("--torque-limit", simulate_options.torque_limit, "actuator saturation |tau| <= LIMIT [N m]")
-      ->check(positive)->group(control)->type_name("LIMIT");
-  simulate->footer("The residual summary goes to stderr (to stdout when -o is given).\n"
-                   "Example: flexarm simulate --plant-modes 6 --stiffness-scale 0.9 --kp 20 --kd 1 -o run.csv");
-
-  CLI::App* figures = app.add_subcommand("figures", "the data and SVG plots of the paper's Figs. 1-10");
-  add_common(*figures, figures_common, figures_flags, "csv (the only format)");
-  figures->add_option("--out", figures_folder, "folder for fig01_*.csv/.svg .. fig10_*.csv/.svg (created if missing)")
-      ->required()->type_name("DIR");
-  figures->footer("Example: flexarm figures --out figures/");
-
-#ifdef FLEXARM_OPTIMIZATION_HAS_COMPARE
-  cli::CommonOptions compare_common;
-  ParameterFlags compare_flags;
-  cli::CompareCommandOptions compare_options;
-  CLI::App* compare = app.add_subcommand("compare", "flexarm's profiles against ZV/ZVD/EI input shaping: time or peak, RMS, residual vibration");
-  add_common(*compare, compare_common, compare_flags, "table (default) or json");
-  cli::add_compare_options(*compare, compare_options);
-  compare->footer("Example: flexarm compare --torque-limit 1 --curves residual.csv --plot residual.svg");
-#endif
+  std::vector<CommandLine> lines(std::size(kSubcommands));  // never resized: CLI11 holds pointers into it
+  std::vector<CLI::App*> commands;
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    const Subcommand& subcommand = kSubcommands[k];
+    CLI::App* command = app.add_subcommand(subcommand.name, subcommand.summary);
+    add_common(*command, lines[k].common, lines[k].parameters, subcommand.format_help);
+    subcommand.add_options(*command, lines[k]);
+    command->footer(subcommand.footer);
+    commands.push_back(command);
+  }
 
   // An unknown subcommand: CLI11 would only say that one is required.
   std::vector<std::string> names;
@@ -214,34 +255,15 @@ int cli::run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
     return 2;
   }
 
-  for (cli::CommonOptions* common : {&modes_common, &plan_common, &simulate_common, &figures_common}) {
-    common->out = &out;
-    common->err = &err;
-  }
-#ifdef FLEXARM_OPTIMIZATION_HAS_COMPARE
-  compare_common.out = &out;
-  compare_common.err = &err;
-#endif
   try {
-    if (modes->parsed()) {
-      collect(modes_flags, modes_common);
-      cli::run_modes(modes_common);
-    } else if (plan->parsed()) {
-      collect(plan_flags, plan_common);
-      cli::run_plan(plan_common, plan_options);
-    } else if (simulate->parsed()) {
-      collect(simulate_flags, simulate_common);
-      cli::run_simulate(simulate_common, simulate_plan, simulate_options);
-    } else if (figures->parsed()) {
-      collect(figures_flags, figures_common);
-      cli::run_figures(figures_common, figures_folder);
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+      if (!commands[k]->parsed()) continue;
+      CommandLine& line = lines[k];
+      collect(line.parameters, line.common);
+      line.common.out = &out;
+      line.common.err = &err;
+      kSubcommands[k].run(line);
     }
-#ifdef FLEXARM_OPTIMIZATION_HAS_COMPARE
-    else if (compare->parsed()) {
-      collect(compare_flags, compare_common);
-      cli::run_compare(compare_common, compare_options);
-    }
-#endif
   } catch (const cli::Error& error) {
     err << "flexarm: " << error.what() << '\n';
     return error.exit_status();

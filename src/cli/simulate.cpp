@@ -13,10 +13,7 @@
 #include "output.hpp"
 #include "plan_sampling.hpp"
 #include "report.hpp"
-
-#ifndef FLEXARM_VERSION
-#define FLEXARM_VERSION "unknown"
-#endif
+#include "version.hpp"
 
 namespace flexarm::cli {
 namespace {
@@ -103,15 +100,14 @@ std::string summary_text(const simulation::ResidualSummary& summary, const simul
 }  // namespace
 
 void run_simulate(const CommonOptions& common, const PlanOptions& options, const SimulateOptions& sim) {
-  const std::string format = common.format.empty() ? "csv" : common.format;
-  if (format != "csv" && format != "json") throw UsageError("--format = '" + format + "' is invalid: allowed csv, json");
+  const std::string format = chosen_format(common.format, {"csv", "json"});
   if (!std::isfinite(sim.settle) || sim.settle < 0) throw UsageError("--settle must be a finite time >= 0 [s]");
   if (sim.kd > 0 && sim.kp == 0) throw UsageError("--kd needs --kp > 0 (the PD law of eq. (15) needs both gains)");
   if (sim.kp > 0 && sim.kd == 0) throw UsageError("--kp needs --kd > 0 (the PD law of eq. (15) needs both gains)");
   check_output_path(common.output);
   check_output_path(common.plot);
   const std::vector<double> times = plan_times(options, sim.settle);
-  const ArmInput input = load_arm(common);
+  const ArmInput input = load_arm(common.params_file, common.overrides);
   const ArmModel model = build_model(input, common.modes);
   const Plan<double> plan = make_plan(model.modal(), options);
 
@@ -181,17 +177,14 @@ void run_simulate(const CommonOptions& common, const PlanOptions& options, const
     content = dump(document);
   }
 
-  const bool to_stdout = common.output.empty() || common.output == "-" || is_special(common.output);
-  if (to_stdout) {
-    if (plot) plot->commit();
-    write_output(common.output, content, *common.out);
-    if (format == "csv") *common.err << summary_lines << std::flush;
-  } else {
-    AtomicFile file(common.output);
-    file.write(content);
-    if (plot) plot->commit();
-    file.commit();
-    if (format == "csv") write_output("-", summary_lines, *common.out);
+  // The summary goes beside the CSV: to stderr when the CSV takes stdout, else to stdout.
+  const bool csv_on_stdout = written_in_place(common.output);
+  write_outputs(common.output, content, *common.out, {plot.get()});
+  if (format == "csv") {
+    if (csv_on_stdout)
+      *common.err << summary_lines << std::flush;
+    else
+      write_output("-", summary_lines, *common.out);
   }
 }
 

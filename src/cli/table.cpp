@@ -1,7 +1,6 @@
 #include "table.hpp"
 
 #include <charconv>
-#include <cmath>
 #include <stdexcept>
 #include <system_error>
 
@@ -53,14 +52,6 @@ std::string to_csv(const Table& table) {
   }
   out.resize(static_cast<std::size_t>(cursor - out.data()));
   return out;
-}
-
-std::vector<double> sample_times(double duration, double rate) {
-  const double last = std::round(duration * rate);
-  if (!(last >= 0) || last > 1e9) throw std::invalid_argument("the sample grid is too large");
-  std::vector<double> times(static_cast<std::size_t>(last) + 1);
-  for (std::size_t k = 0; k < times.size(); ++k) times[k] = static_cast<double>(k) / rate;
-  return times;
 }
 
 }  // namespace flexarm::cli

@@ -31,7 +31,4 @@ struct Table {
 /// The CSV text of the table.
 std::string to_csv(const Table& table);
 
-/// The sample grid t_k = k / rate, k = 0 .. round(duration * rate), both ends included.
-std::vector<double> sample_times(double duration, double rate);
-
 }  // namespace flexarm::cli

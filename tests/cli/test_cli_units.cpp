@@ -12,6 +12,7 @@
 #include "gnuplot.hpp"
 #include "output.hpp"
 #include "parameters.hpp"
+#include "plan_sampling.hpp"
 #include "table.hpp"
 
 using namespace flexarm::cli;

@@ -1,0 +1,67 @@
+// flexarm plan: the plan sampled at the rate (CSV, or JSON with the summary and the modal data), and its plot.
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "arm_model.hpp"
+#include "commands.hpp"
+#include "gnuplot.hpp"
+#include "output.hpp"
+#include "plan_sampling.hpp"
+#include "report.hpp"
+#include "version.hpp"
+
+namespace flexarm::cli {
+namespace {
+
+Figure plan_figure(const Table& table, const std::string& title) {
+  const std::vector<double> t = table.values("t");
+  Plot torque{title + ": torque", "t [s]", "tau [N m]", {}, false, "top right"};
+  torque.series.push_back({"tau_d", t, table.values("tau"), "lines", ""});
+  Plot angles{"angles", "t [s]", "[rad]", {}, false};
+  angles.series.push_back({"y (design output)", t, table.values("y"), "lines", ""});
+  angles.series.push_back({"theta_c (clamped joint)", t, table.values("theta_c"), "lines", "dt 2"});
+  const std::vector<double> tip = table.values("y_tip");
+  if (!tip.empty() && !std::isnan(tip.front())) angles.series.push_back({"y_t (tip)", t, tip, "lines", "dt 4"});
+  return {torque, angles};
+}
+
+}  // namespace
+
+void run_plan(const CommonOptions& common, const PlanOptions& options) {
+  const std::string format = chosen_format(common.format, {"csv", "json"});
+  check_output_path(common.output);
+  check_output_path(common.plot);
+  const std::vector<double> times = plan_times(options);
+  const ArmInput input = load_arm(common.params_file, common.overrides);
+  const ArmModel model = build_model(input, common.modes);
+  const Plan<double> plan = make_plan(model.modal(), options);
+  const Table table = plan_table(plan, times);
+
+  std::unique_ptr<AtomicFile> plot;
+  if (!common.plot.empty())
+    plot = render_svg(plan_figure(table, printf_string("%g deg", options.to_deg - options.from_deg) +
+                                             printf_string(" in %g s", options.time)),
+                      common.plot);
+
+  std::string content;
+  if (format == "csv") {
+    content = to_csv(table);
+  } else {
+    nlohmann::json summary = {{"duration", plan.duration()},
+                              {"initial_angle", options.from_deg * kDegree},
+                              {"final_angle", options.to_deg * kDegree},
+                              {"degree", plan.degree()},
+                              {"robust_order", plan.robust_order()},
+                              {"rate_hz", options.rate},
+                              {"samples", times.size()},
+                              {"peak_torque", plan.peak_torque()},
+                              {"state_to_state", options.from.any() || options.to.any()}};
+    nlohmann::json document = {{"command", "plan"}, {"version", FLEXARM_VERSION}, {"arm", arm_json(input)},
+                               {"model", model_json(model)}, {"plan", summary},
+                               {"samples", columns_json(table)}};
+    content = dump(document);
+  }
+  write_outputs(common.output, content, *common.out, {plot.get()});
+}
+
+}  // namespace flexarm::cli
