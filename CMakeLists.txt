@@ -37,6 +37,8 @@ target_compile_options(flexarm_warnings INTERFACE
   "$<$<CXX_COMPILER_ID:Clang>:-Wno-sign-conversion>"
   "$<$<BOOL:${FLEXARM_WARNINGS_AS_ERRORS}>:-Werror>")
 
+include(cmake/flexarmStaticArchives.cmake)
+
 set(FLEXARM_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 set(FLEXARM_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/flexarm)
 

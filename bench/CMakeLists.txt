@@ -1,5 +1,9 @@
 find_package(benchmark REQUIRED)
 
+# bench_cli's baseline process (not a benchmark itself).
+add_executable(hello_world hello_world.cpp)
+target_link_libraries(hello_world PRIVATE flexarm_warnings)
+
 # One program per bench_*.cpp; each compares flexarm's code with a baseline in the same run.
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 foreach(source IN LISTS bench_sources)
@@ -22,8 +26,10 @@ foreach(source IN LISTS bench_sources)
   if(name MATCHES "^bench_opt")
     target_link_libraries(${name} PRIVATE flexarm::optimization flexarm::simulation)
   endif()
-  if(name STREQUAL "bench_cli")  # times the whole flexarm process
-    target_compile_definitions(${name} PRIVATE FLEXARM_CLI_BINARY="$<TARGET_FILE:flexarm_cli>")
-    add_dependencies(${name} flexarm_cli)
+  if(name STREQUAL "bench_cli")  # times the whole flexarm process, against a hello-world and run_cli() in-process
+    target_link_libraries(${name} PRIVATE flexarm_cli_lib)
+    target_compile_definitions(${name} PRIVATE FLEXARM_CLI_BINARY="$<TARGET_FILE:flexarm_cli>"
+                                               FLEXARM_HELLO_WORLD_BINARY="$<TARGET_FILE:hello_world>")
+    add_dependencies(${name} flexarm_cli hello_world)
   endif()
 endforeach()

@@ -16,7 +16,16 @@ add_library(flexarm_cli_lib STATIC
 target_include_directories(flexarm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flexarm_cli_lib
   PUBLIC flexarm::flexarm flexarm::simulation nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp CLI11::CLI11 flexarm_warnings)
+  PRIVATE CLI11::CLI11 flexarm_warnings)
+# yaml-cpp from its archive when FLEXARM_STATIC_DEPENDENCIES (cmake/flexarmStaticArchives.cmake): with SUNDIALS and
+# CLP linked likewise, `flexarm` loads the C++ runtime only and starts about as fast as a hello-world.
+flexarm_static_archives(yaml_archive yaml-cpp)
+if(yaml_archive)
+  target_include_directories(flexarm_cli_lib SYSTEM PRIVATE $<TARGET_PROPERTY:yaml-cpp,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_link_libraries(flexarm_cli_lib PRIVATE ${yaml_archive})
+else()
+  target_link_libraries(flexarm_cli_lib PRIVATE yaml-cpp)
+endif()
 # `compare` only with flexarm::optimization, whose FLEXARM_OPTIMIZATION_HAS_COMPARE puts it in run_cli.cpp's table.
 if(TARGET flexarm_optimization)
   target_sources(flexarm_cli_lib PRIVATE compare_command.cpp)
@@ -30,5 +39,14 @@ target_compile_definitions(flexarm_cli_lib PRIVATE
 add_executable(flexarm_cli main.cpp)
 set_target_properties(flexarm_cli PROPERTIES OUTPUT_NAME flexarm)
 target_link_libraries(flexarm_cli PRIVATE flexarm_cli_lib flexarm_warnings)
+# Start-up (bench/bench_cli.cpp): with the dependencies from their archives, the C++ runtime is the one shared
+# library left whose symbol lookups cost time at every start (a third of `flexarm --version`): linked statically too,
+# but not in the sanitizer and fuzz builds, which keep the runtime their sanitizers are used with. --as-needed drops a
+# shared library that a dependency's CMake file names although its archive resolved everything (Debian's SUNDIALS
+# does); GCC passes it by default, clang does not.
+if(FLEXARM_STATIC_DEPENDENCIES)
+  target_link_options(flexarm_cli PRIVATE LINKER:--as-needed
+                      "$<$<NOT:$<CONFIG:Sanitize,Fuzz>>:-static-libstdc++;-static-libgcc>")
+endif()
 
 install(TARGETS flexarm_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

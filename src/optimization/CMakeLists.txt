@@ -12,8 +12,16 @@ target_compile_features(flexarm_optimization PUBLIC cxx_std_17)
 target_link_libraries(flexarm_optimization
   PUBLIC flexarm::flexarm
   PRIVATE $<BUILD_INTERFACE:flexarm_warnings>)
-target_link_libraries(flexarm_optimization
-  PUBLIC $<BUILD_INTERFACE:PkgConfig::CLP> $<INSTALL_INTERFACE:${CLP_LINK_LIBRARIES}>)
+# In this build tree CLP and what CoinUtils needs (LAPACK, BLAS and their gfortran runtime) from their static
+# archives when FLEXARM_STATIC_DEPENDENCIES (cmake/flexarmStaticArchives.cmake), once installed the shared libraries.
+flexarm_static_archives(clp_archives ClpSolver Clp CoinUtils bz2 z lapack blas gfortran quadmath)
+if(clp_archives)
+  target_include_directories(flexarm_optimization SYSTEM PRIVATE ${CLP_INCLUDE_DIRS})
+  target_link_libraries(flexarm_optimization PUBLIC "$<BUILD_INTERFACE:${clp_archives};m>")
+else()
+  target_link_libraries(flexarm_optimization PUBLIC $<BUILD_INTERFACE:PkgConfig::CLP>)
+endif()
+target_link_libraries(flexarm_optimization PUBLIC $<INSTALL_INTERFACE:${CLP_LINK_LIBRARIES}>)
 if(TARGET flexarm_simulation AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/compare.cpp)
   target_sources(flexarm_optimization PRIVATE compare.cpp)
   target_link_libraries(flexarm_optimization PUBLIC flexarm::simulation)
