@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 #include <flexarm/identification/model_yaml.hpp>
 
-#include "model_builder.hpp"
+#include "arm_model.hpp"
 #include "parameters.hpp"
 
 using namespace flexarm;
@@ -43,7 +43,7 @@ TEST_CASE("the CLI reads an identified model's YAML as it is") {
   CHECK_THAT(text, Catch::Contains("chi^2/dof = 1.1"));
   const auto input = cli::parse_parameters(text, "identified.yaml");
   REQUIRE(input.identified());
-  const ModalModel<double> read = cli::build_model(input, std::nullopt);
+  const ModalModel<double> read = cli::build_model(input, std::nullopt).modal();
   REQUIRE(read.modes() == 3);
   CHECK(read.total_inertia() == id.model.total_inertia());
   for (int i = 0; i < 3; ++i) {
