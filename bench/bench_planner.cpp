@@ -2,6 +2,8 @@
 // Vandermonde coefficients, Q inverted by Eigen LU at every sample) in the same run.
 #include <benchmark/benchmark.h>
 
+#include <flexarm/embedded/from_plan.hpp>
+#include <flexarm/embedded/plan_table.hpp>
 #include <flexarm/flexarm.hpp>
 #include <flexarm/planner.hpp>
 
@@ -131,5 +133,44 @@ void whole_profile_naive(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * (2 * rate + 1));
 }
 BENCHMARK(whole_profile_naive)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+
+// The plan table (flexarm/embedded/plan_table.hpp) filled from the same plan, in double and in float, beside
+// evaluate_full_sample and evaluate_control_reference above.
+template <class Scalar>
+const flexarm::embedded::PlanTable<Scalar, 3, 1, 20>& paper_table() {
+  static const auto table = [] {
+    flexarm::embedded::PlanTable<Scalar, 3, 1, 20> result{};
+    flexarm::embedded::fill_plan_table(
+        flexarm::plan_rest_to_rest(model_with(3), flexarm::RestToRest<double>{0, kQuarterTurn, 2.0}), result);
+    return result;
+  }();
+  return table;
+}
+
+template <class Scalar>
+void table_full_sample(benchmark::State& state) {
+  const auto& table = paper_table<Scalar>();
+  typename flexarm::embedded::PlanTable<Scalar, 3, 1, 20>::Sample sample;
+  Scalar t(0);
+  for (auto _ : state) {
+    table.evaluate(t, sample);
+    benchmark::DoNotOptimize(sample);
+    t = t < Scalar(2) ? t + Scalar(1e-3) : Scalar(0);
+  }
+}
+BENCHMARK(table_full_sample<double>)->Name("table_full_sample/double/modes:3");
+BENCHMARK(table_full_sample<float>)->Name("table_full_sample/float/modes:3");
+
+template <class Scalar>
+void table_control_reference(benchmark::State& state) {
+  const auto& table = paper_table<Scalar>();
+  Scalar t(0);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(table.control_reference(t));
+    t = t < Scalar(2) ? t + Scalar(1e-3) : Scalar(0);
+  }
+}
+BENCHMARK(table_control_reference<double>)->Name("table_control_reference/double/modes:3");
+BENCHMARK(table_control_reference<float>)->Name("table_control_reference/float/modes:3");
 
 }  // namespace

@@ -41,3 +41,5 @@ add_executable(example_plan ${PROJECT_SOURCE_DIR}/docs/example_plan.cpp)
 target_link_libraries(example_plan PRIVATE flexarm::flexarm flexarm_warnings)
 add_test(NAME readme_example_plan COMMAND example_plan)
 set_tests_properties(readme_example_plan PROPERTIES PASS_REGULAR_EXPRESSION "peak torque 2\\.78[0-9]* N m, degree 19")
+
+add_subdirectory(embedded)

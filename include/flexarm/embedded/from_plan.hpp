@@ -1,0 +1,195 @@
+/// @file
+/// Host side of the plan table: fill a flexarm::embedded::PlanTable from a checked Plan<double>. The coefficients
+/// are combined in double (eqs. (4), (5)) and rounded once to the table's scalar. The fill allocates nothing, so a
+/// non-real-time thread can fill a preallocated table and hand it to a real-time one.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <string>
+
+#include "flexarm/embedded/plan_table.hpp"
+#include "flexarm/error.hpp"
+#include "flexarm/planner.hpp"
+
+namespace flexarm::embedded {
+namespace detail {
+
+/// The sizes a plan needs in a table.
+struct TableShape {
+  int modes = 0;
+  int pieces = 0;
+  int coefficients = 0;  ///< degree + 1
+  bool parity_split = false;
+  bool has_tip_angle = false;
+  std::size_t rows() const noexcept { return static_cast<std::size_t>(11 + 3 * modes); }
+};
+
+// The rows of Plan::coefficients() for n modes: tau, y, theta, theta'', delta_i, delta_i'', then tau', y', theta',
+// delta_i'.
+struct PlanRows {
+  int n;
+  int torque() const noexcept { return 0; }
+  int output() const noexcept { return 1; }
+  int angle() const noexcept { return 2; }
+  int angle_acceleration() const noexcept { return 3; }
+  int deflection(int i) const noexcept { return 4 + i; }
+  int deflection_acceleration(int i) const noexcept { return 4 + n + i; }
+  int torque_rate() const noexcept { return 4 + 2 * n; }
+  int output_rate() const noexcept { return 5 + 2 * n; }
+  int angle_rate() const noexcept { return 6 + 2 * n; }
+  int deflection_rate(int i) const noexcept { return 7 + 2 * n + i; }
+  int odd_rows() const noexcept { return 4 + 2 * n; }
+};
+
+/// A plan's table is parity split when it has one piece and the terms of the wrong parity are exact zeros, as the
+/// Plan leaves them for a symmetric undamped profile. (Skipping exact zeros changes no sum, so this is safe.)
+template <int PlanModes>
+bool has_exact_parity(const Plan<double, PlanModes>& plan) noexcept {
+  if (plan.pieces() != 1) return false;
+  const auto& c = plan.coefficients();
+  const PlanRows rows{plan.model().modes()};
+  for (Eigen::Index k = 1; k < c.cols(); ++k)
+    for (Eigen::Index r = 0; r < c.rows(); ++r) {
+      const bool odd_row = r < rows.odd_rows();
+      if (odd_row != (k % 2 == 1) && c(r, k) != 0) return false;
+    }
+  return true;
+}
+
+template <int PlanModes>
+TableShape table_shape(const Plan<double, PlanModes>& plan) noexcept {
+  TableShape shape;
+  shape.modes = plan.model().modes();
+  shape.pieces = plan.pieces();
+  shape.coefficients = plan.degree() + 1;
+  shape.parity_split = has_exact_parity(plan);
+  shape.has_tip_angle = plan.model().has_tip_gains();
+  return shape;
+}
+
+/// Coefficient k of piece p of every table row (PlanTable's order), in double: writes shape.rows() values.
+/// theta_c = theta + sum phi_i'(0) delta_i (eq. (4)) and y_t = theta + sum phi_i(l)/l delta_i (eq. (5)) are
+/// linear, so their coefficients are the same combinations of the plan's.
+template <int PlanModes>
+void table_column(const Plan<double, PlanModes>& plan, int piece, int k, double* column) noexcept {
+  const int n = plan.model().modes();
+  const PlanRows rows{n};
+  const auto& c = plan.coefficients();
+  const Eigen::Index col = static_cast<Eigen::Index>(piece) * (plan.degree() + 1) + k;
+  const auto& input_gains = plan.model().input_gains();
+  const auto& tip_gains = plan.model().tip_gains();
+  const auto at = [&](int row) { return c(row, col); };
+  double clamped = at(rows.angle()), clamped_rate = at(rows.angle_rate());
+  double tip = at(rows.angle()), tip_rate = at(rows.angle_rate());
+  for (int i = 0; i < n; ++i) {
+    clamped += input_gains(i) * at(rows.deflection(i));          // eq. (4)
+    clamped_rate += input_gains(i) * at(rows.deflection_rate(i));
+    tip += tip_gains(i) * at(rows.deflection(i));                // eq. (5)
+    tip_rate += tip_gains(i) * at(rows.deflection_rate(i));
+  }
+  const auto modes = static_cast<std::size_t>(n);
+  const std::size_t odd = 6 + 2 * modes;
+  column[0] = at(rows.torque());
+  column[1] = clamped;
+  column[2] = at(rows.output());
+  column[3] = at(rows.angle());
+  column[4] = at(rows.angle_acceleration());
+  column[5] = tip;
+  column[odd + 0] = clamped_rate;
+  column[odd + 1] = at(rows.torque_rate());
+  column[odd + 2] = at(rows.output_rate());
+  column[odd + 3] = at(rows.angle_rate());
+  column[odd + 4] = tip_rate;
+  for (int i = 0; i < n; ++i) {
+    const auto index = static_cast<std::size_t>(i);
+    column[6 + index] = at(rows.deflection(i));
+    column[6 + modes + index] = at(rows.deflection_acceleration(i));
+    column[odd + 5 + index] = at(rows.deflection_rate(i));
+  }
+}
+
+/// @throws InvalidInput naming the capacity (Modes, Pieces or Coefficients) the plan exceeds.
+inline void check_capacity(const TableShape& shape, int modes, int pieces, int coefficients) {
+  if (shape.modes != modes)
+    throw InvalidInput("Modes", "the plan has " + std::to_string(shape.modes) +
+                                    " modes: this PlanTable is for exactly " + std::to_string(modes) +
+                                    " (its Modes parameter)");
+  if (shape.pieces > pieces)
+    throw InvalidInput("Pieces", "the plan has " + std::to_string(shape.pieces) +
+                                     " pieces: this PlanTable holds at most " + std::to_string(pieces) +
+                                     " (its Pieces parameter)");
+  if (shape.coefficients > coefficients)
+    throw InvalidInput("Coefficients", "the plan has " + std::to_string(shape.coefficients) +
+                                           " Chebyshev coefficients a piece (degree " +
+                                           std::to_string(shape.coefficients - 1) +
+                                           "): this PlanTable holds at most " + std::to_string(coefficients) +
+                                           " (its Coefficients parameter)");
+}
+
+/// A row's value is at most sum_k |c_k| (|T_k(u)| <= 1): the bound must fit the table's scalar too.
+/// @throws NumericalLimit when a rounded coefficient or that bound overflows `Scalar`.
+template <class Scalar, int PlanModes>
+void check_range(const Plan<double, PlanModes>& plan, const TableShape& shape) {
+  constexpr std::size_t kMaxRows = 11 + 3 * std::size_t(PlanModes == Eigen::Dynamic ? kMaxDynamicModes : PlanModes);
+  std::array<double, kMaxRows> column{};
+  const auto rows = shape.rows();
+  for (int piece = 0; piece < shape.pieces; ++piece) {
+    std::array<double, kMaxRows> bound{};
+    for (int k = 0; k < shape.coefficients; ++k) {
+      table_column(plan, piece, k, column.data());
+      for (std::size_t r = 0; r < rows; ++r) bound[r] += std::abs(column[r]);
+    }
+    for (std::size_t r = 0; r < rows; ++r)
+      if (!(bound[r] <= double(std::numeric_limits<Scalar>::max())))
+        throw NumericalLimit("the plan's coefficients overflow the table's scalar type (a row sums to " +
+                             flexarm::detail::format_value(bound[r]) + "): use a double table");
+  }
+}
+
+}  // namespace detail
+
+/// Fills `table` from `plan` (its coefficients rounded once from double); unused capacity is zero.
+/// Allocates nothing unless it throws.
+/// @throws InvalidInput when the plan's mode count differs from Modes or it needs more Pieces or Coefficients than
+///         the table holds; NumericalLimit when its coefficients overflow Scalar.
+template <class Scalar, int Modes, int Pieces, int Coefficients, int PlanModes>
+void fill_plan_table(const Plan<double, PlanModes>& plan, PlanTable<Scalar, Modes, Pieces, Coefficients>& table) {
+  using Table = PlanTable<Scalar, Modes, Pieces, Coefficients>;
+  const detail::TableShape shape = detail::table_shape(plan);
+  detail::check_capacity(shape, Modes, Pieces, Coefficients);
+  detail::check_range<Scalar>(plan, shape);
+  table.pieces = shape.pieces;
+  table.coefficient_count = shape.coefficients;
+  table.parity_split = shape.parity_split;
+  table.has_tip_angle = shape.has_tip_angle;
+  table.peak_torque = Scalar(plan.peak_torque());
+  table.breakpoints.fill(Scalar(0));
+  table.scales.fill(Scalar(0));
+  table.coefficients.fill(Scalar(0));
+  const auto& breakpoints = plan.breakpoints();
+  for (std::size_t p = 0; p < static_cast<std::size_t>(shape.pieces); ++p) {
+    table.breakpoints[p] = Scalar(breakpoints[p]);
+    table.scales[p] = Scalar(2 / (breakpoints[p + 1] - breakpoints[p]));
+  }
+  table.breakpoints[static_cast<std::size_t>(shape.pieces)] = Scalar(breakpoints.back());
+  const auto& model = plan.model();
+  for (int i = 0; i < Modes; ++i) {
+    const double omega = model.frequencies()(i);
+    table.stiffness[static_cast<std::size_t>(i)] = Scalar(omega * omega);
+    table.friction[static_cast<std::size_t>(i)] = Scalar(2 * model.damping()(i) * omega);
+  }
+  std::array<double, Table::kRows> column{};
+  for (int piece = 0; piece < shape.pieces; ++piece)
+    for (int k = 0; k < shape.coefficients; ++k) {
+      detail::table_column(plan, piece, k, column.data());
+      const std::size_t offset = (static_cast<std::size_t>(piece) * Table::kMaxCoefficients +
+                                  static_cast<std::size_t>(k)) * Table::kRows;
+      const double factor = k == 0 ? 0.5 : 1.0;  // the table holds the constant term c_0 / 2 (exact halving)
+      for (std::size_t r = 0; r < Table::kRows; ++r) table.coefficients[offset + r] = Scalar(factor * column[r]);
+    }
+}
+
+}  // namespace flexarm::embedded
