@@ -7,3 +7,27 @@ target_include_directories(flexarm_freestanding_check PRIVATE ${PROJECT_SOURCE_D
 target_compile_features(flexarm_freestanding_check PRIVATE cxx_std_17)
 target_compile_options(flexarm_freestanding_check PRIVATE
   -ffreestanding -fno-exceptions -fno-rtti -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion -Werror)
+
+# The host tool: writes the paper's plan as a header for the target, checks what the target printed.
+add_executable(flexarm_plan_tool plan_tool.cpp)
+target_link_libraries(flexarm_plan_tool PRIVATE flexarm::flexarm flexarm_warnings)
+
+# Headers written by the tool at build time, compiled by the round-trip test below (and by the firmware).
+set(FLEXARM_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated CACHE INTERNAL "Generated plan headers")
+set(generated_headers "")
+foreach(modes 3 10)
+  foreach(scalar float double)
+    set(header ${FLEXARM_GENERATED_DIR}/paper_plan_${modes}_${scalar}.hpp)
+    add_custom_command(OUTPUT ${header}
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${FLEXARM_GENERATED_DIR}
+      COMMAND flexarm_plan_tool header ${modes} ${scalar} paper_plan_${modes}_${scalar} ${header}
+      DEPENDS flexarm_plan_tool
+      COMMENT "Writing the paper's plan (n_e = ${modes}, ${scalar}) as a C++ header")
+    list(APPEND generated_headers ${header})
+  endforeach()
+endforeach()
+add_custom_target(flexarm_generated_plan_headers DEPENDS ${generated_headers})
+
+flexarm_add_test(${CMAKE_CURRENT_SOURCE_DIR}/test_table_header.cpp)
+target_include_directories(test_table_header PRIVATE ${FLEXARM_GENERATED_DIR})
+add_dependencies(test_table_header flexarm_generated_plan_headers)

@@ -70,7 +70,8 @@ TableShape table_shape(const Plan<double, PlanModes>& plan) noexcept {
   return shape;
 }
 
-/// Coefficient k of piece p of every table row (PlanTable's order), in double: writes shape.rows() values.
+/// Coefficient k of piece p of every table row (PlanTable's order) as the table stores it (k = 0: the constant
+/// term c_0 / 2, an exact halving), in double: writes shape.rows() values.
 /// theta_c = theta + sum phi_i'(0) delta_i (eq. (4)) and y_t = theta + sum phi_i(l)/l delta_i (eq. (5)) are
 /// linear, so their coefficients are the same combinations of the plan's.
 template <int PlanModes>
@@ -81,7 +82,8 @@ void table_column(const Plan<double, PlanModes>& plan, int piece, int k, double*
   const Eigen::Index col = static_cast<Eigen::Index>(piece) * (plan.degree() + 1) + k;
   const auto& input_gains = plan.model().input_gains();
   const auto& tip_gains = plan.model().tip_gains();
-  const auto at = [&](int row) { return c(row, col); };
+  const double factor = k == 0 ? 0.5 : 1.0;
+  const auto at = [&](int row) { return factor * c(row, col); };
   double clamped = at(rows.angle()), clamped_rate = at(rows.angle_rate());
   double tip = at(rows.angle()), tip_rate = at(rows.angle_rate());
   for (int i = 0; i < n; ++i) {
@@ -109,6 +111,22 @@ void table_column(const Plan<double, PlanModes>& plan, int piece, int k, double*
     column[6 + modes + index] = at(rows.deflection_acceleration(i));
     column[odd + 5 + index] = at(rows.deflection_rate(i));
   }
+}
+
+/// 2 / (t_(p+1) - t_p): u = (t - t_p) scale - 1 on piece p.
+template <int PlanModes>
+double piece_scale(const Plan<double, PlanModes>& plan, std::size_t piece) {
+  return 2 / (plan.breakpoints()[piece + 1] - plan.breakpoints()[piece]);
+}
+
+/// omega_i^2 and 2 zeta_i omega_i: the free motion of eq. (3) outside [0, T].
+template <int PlanModes>
+double mode_stiffness(const ModalModel<double, PlanModes>& model, int i) {
+  return model.frequencies()(i) * model.frequencies()(i);
+}
+template <int PlanModes>
+double mode_friction(const ModalModel<double, PlanModes>& model, int i) {
+  return 2 * model.damping()(i) * model.frequencies()(i);
 }
 
 /// @throws InvalidInput naming the capacity (Modes, Pieces or Coefficients) the plan exceeds.
@@ -172,14 +190,12 @@ void fill_plan_table(const Plan<double, PlanModes>& plan, PlanTable<Scalar, Mode
   const auto& breakpoints = plan.breakpoints();
   for (std::size_t p = 0; p < static_cast<std::size_t>(shape.pieces); ++p) {
     table.breakpoints[p] = Scalar(breakpoints[p]);
-    table.scales[p] = Scalar(2 / (breakpoints[p + 1] - breakpoints[p]));
+    table.scales[p] = Scalar(detail::piece_scale(plan, p));
   }
   table.breakpoints[static_cast<std::size_t>(shape.pieces)] = Scalar(breakpoints.back());
-  const auto& model = plan.model();
   for (int i = 0; i < Modes; ++i) {
-    const double omega = model.frequencies()(i);
-    table.stiffness[static_cast<std::size_t>(i)] = Scalar(omega * omega);
-    table.friction[static_cast<std::size_t>(i)] = Scalar(2 * model.damping()(i) * omega);
+    table.stiffness[static_cast<std::size_t>(i)] = Scalar(detail::mode_stiffness(plan.model(), i));
+    table.friction[static_cast<std::size_t>(i)] = Scalar(detail::mode_friction(plan.model(), i));
   }
   std::array<double, Table::kRows> column{};
   for (int piece = 0; piece < shape.pieces; ++piece)
@@ -187,8 +203,7 @@ void fill_plan_table(const Plan<double, PlanModes>& plan, PlanTable<Scalar, Mode
       detail::table_column(plan, piece, k, column.data());
       const std::size_t offset = (static_cast<std::size_t>(piece) * Table::kMaxCoefficients +
                                   static_cast<std::size_t>(k)) * Table::kRows;
-      const double factor = k == 0 ? 0.5 : 1.0;  // the table holds the constant term c_0 / 2 (exact halving)
-      for (std::size_t r = 0; r < Table::kRows; ++r) table.coefficients[offset + r] = Scalar(factor * column[r]);
+      for (std::size_t r = 0; r < Table::kRows; ++r) table.coefficients[offset + r] = Scalar(column[r]);
     }
 }
 
