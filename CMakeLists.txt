@@ -7,6 +7,17 @@ option(FLEXARM_BUILD_SIMULATION "Build flexarm::simulation (links SUNDIALS CVODE
 option(FLEXARM_BUILD_CLI "Build the flexarm command-line tool (needs the simulation)" ${PROJECT_IS_TOP_LEVEL})
 option(FLEXARM_BUILD_OPTIMIZATION "Build flexarm::optimization (links COIN-OR CLP)" ${PROJECT_IS_TOP_LEVEL})
 option(FLEXARM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang; the `fuzz` preset)" OFF)
+# The firmware proof (embedded/): a Cortex-M4F image of an exported plan, run in QEMU by the test suite.
+find_program(FLEXARM_ARM_CXX arm-none-eabi-g++)
+find_program(FLEXARM_ARM_NM arm-none-eabi-nm)
+find_program(FLEXARM_ARM_SIZE arm-none-eabi-size)
+find_program(FLEXARM_QEMU_ARM qemu-system-arm)
+set(firmware_tools_found OFF)
+if(PROJECT_IS_TOP_LEVEL AND FLEXARM_ARM_CXX AND FLEXARM_ARM_NM AND FLEXARM_ARM_SIZE AND FLEXARM_QEMU_ARM)
+  set(firmware_tools_found ON)
+endif()
+option(FLEXARM_BUILD_FIRMWARE "Cross-compile the firmware test in embedded/ and run it in QEMU (needs the tests)"
+  ${firmware_tools_found})
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -67,6 +78,9 @@ install(FILES
 if(FLEXARM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  if(FLEXARM_BUILD_FIRMWARE)
+    add_subdirectory(embedded)
+  endif()
 endif()
 if(FLEXARM_BUILD_BENCHMARKS)
   add_subdirectory(bench)

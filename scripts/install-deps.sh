@@ -11,6 +11,7 @@ packages=(
   gnuplot-nox
   coinor-libclp-dev
   clang libclang-rt-14-dev clang-tidy cppcheck  # scripts/check.sh: sanitizers, libFuzzer, static analysis
+  gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm  # the firmware test (embedded/)
 )
 
 missing=()

@@ -60,6 +60,7 @@ struct TableSample {
 template <class Scalar, int Modes, int Pieces, int Coefficients>
 struct PlanTable {
   static_assert(Modes >= 0 && Pieces >= 1 && Coefficients >= 2, "a plan has modes, pieces and a degree >= 1");
+  using ScalarType = Scalar;
   using Sample = TableSample<Scalar, Modes>;
   static constexpr std::size_t kModes = static_cast<std::size_t>(Modes);
   static constexpr std::size_t kOddRows = 6 + 2 * kModes;

@@ -1,0 +1,20 @@
+# ctest driver: runs the printing firmware in QEMU and has the host tool compare its samples with the double plan
+# (torque within 1e-5 of the peak and angles within 1e-5 of the move in float, 1e-12 in double).
+# -D QEMU, NM, ELF, TOOL, MODES, SCALAR.
+get_filename_component(name ${ELF} NAME_WE)
+set(log ${CMAKE_CURRENT_BINARY_DIR}/${name}.log)
+execute_process(COMMAND timeout 60 ${QEMU} -M mps2-an386 -cpu cortex-m4 -nographic -monitor none -serial null
+                  -semihosting-config enable=on,target=native -kernel ${ELF}
+                OUTPUT_FILE ${log} RESULT_VARIABLE status)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "${name}: the firmware exited with ${status} (log: ${log})")
+endif()
+execute_process(COMMAND ${TOOL} check ${MODES} ${SCALAR} ${log} RESULT_VARIABLE status)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "${name}: its samples differ from the double plan")
+endif()
+# Even with newlib's stdio, nothing throws.
+execute_process(COMMAND ${NM} ${ELF} OUTPUT_VARIABLE symbols)
+if(symbols MATCHES "__cxa_throw|__cxa_allocate_exception")
+  message(FATAL_ERROR "${name}: exception support is linked in")
+endif()
