@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <complex>
 #include <limits>
 #include <string>
@@ -15,8 +16,17 @@
 
 namespace flexarm {
 
-/// The largest estimated relative error of c_i (eq. (8)) or d_i (eq. (14)) design_output() accepts.
+/// The largest estimated relative error of c_i (eq. (8)) or d_i (eq. (14)) design_output() accepts in double.
 constexpr double kMaxOutputConditionError = 1e-8;
+
+/// The same limit for any scalar type: about the square root of its epsilon (half its digits may be lost), exactly
+/// kMaxOutputConditionError in double; 2.3e-4 in float, 2.2e-10 in long double (x87).
+template <class Scalar>
+Scalar max_output_condition_error() {
+  using std::sqrt;
+  const Scalar ratio = std::numeric_limits<Scalar>::epsilon() / Scalar(std::numeric_limits<double>::epsilon());
+  return Scalar(kMaxOutputConditionError) * sqrt(ratio);
+}
 
 template <class Scalar = double, int Modes = Eigen::Dynamic>
 struct DesignOutput {
@@ -44,9 +54,9 @@ struct DesignOutput {
 /// Two modes with nearly equal frequencies (and damping) make a factor omega_j^2 / q_j(s_i) large and its
 /// denominator cancel: c_i and d_i are then accurate only to about kappa_i eps, kappa_i = sum_{j != i}
 /// omega_j^2 / |q_j(s_i)| (undamped: 1 / |1 - (omega_i/omega_j)^2|). Measured in double against 50 digits, the
-/// error is 0.1 to 0.5 of that estimate. Above kMaxOutputConditionError this throws NumericalLimit: in double,
-/// when two frequencies are within about 1.1e-8 of each other (relative).
-/// @throws NumericalLimit when kappa_i eps > kMaxOutputConditionError for some mode.
+/// error is 0.1 to 0.5 of that estimate. Above max_output_condition_error<Scalar>() this throws NumericalLimit: in
+/// double, when two frequencies are within about 1.1e-8 of each other (relative), in float within about 5e-4.
+/// @throws NumericalLimit when kappa_i eps > max_output_condition_error<Scalar>() for some mode.
 template <class Scalar, int Modes>
 DesignOutput<Scalar, Modes> design_output(const ModalModel<Scalar, Modes>& model) {
   using std::sqrt;
@@ -68,15 +78,26 @@ DesignOutput<Scalar, Modes> design_output(const ModalModel<Scalar, Modes>& model
 
   using std::abs;
   // kappa_i eps, the estimated relative error of c_i and d_i; `closest` is the mode j that contributes most.
-  const auto check_condition = [&omega](int i, const Scalar& kappa, int closest) {
-    if (!(kappa * std::numeric_limits<Scalar>::epsilon() <= Scalar(kMaxOutputConditionError)))
-      throw NumericalLimit("design output (eq. (8)): frequencies[" + std::to_string(i + 1) + "] = " +
-                           detail::format_value(omega(i)) + " and frequencies[" + std::to_string(closest + 1) +
-                           "] = " + detail::format_value(omega(closest)) +
-                           " are too close: c_i would be accurate only to about " +
-                           detail::format_value(static_cast<double>(kappa * std::numeric_limits<Scalar>::epsilon())) +
-                           " in this scalar type (at most " + detail::format_value(kMaxOutputConditionError) +
-                           " accepted; in double, frequencies must differ by more than ~1.1e-8 relative)");
+  const Scalar limit = max_output_condition_error<Scalar>();
+  const auto check_condition = [&omega, &limit](int i, const Scalar& kappa, int closest) {
+    const Scalar error = kappa * std::numeric_limits<Scalar>::epsilon();
+    if (error <= limit) return;
+    const std::string pair = "frequencies[" + std::to_string(i + 1) + "] = " + detail::format_value(omega(i)) +
+                             " and frequencies[" + std::to_string(closest + 1) + "] = " +
+                             detail::format_value(omega(closest));
+    const std::string accuracy = "c_i would be accurate only to about " +
+                                 detail::format_value(static_cast<double>(error)) + " in this scalar type (at most " +
+                                 detail::format_value(static_cast<double>(limit)) + " accepted";
+    // A type less precise than double that double would serve: the type is to blame, not the data.
+    const bool double_suffices = std::numeric_limits<Scalar>::epsilon() > Scalar(std::numeric_limits<double>::epsilon()) &&
+                                 static_cast<double>(kappa) * std::numeric_limits<double>::epsilon() <=
+                                     kMaxOutputConditionError;
+    if (double_suffices)
+      throw NumericalLimit("design output (eq. (8)): this scalar type is too imprecise for " + pair + ": " +
+                           accuracy + "); plan in double and convert the plan to a float table "
+                           "(flexarm/embedded/from_plan.hpp) for the target");
+    throw NumericalLimit("design output (eq. (8)): " + pair + " are too close: " + accuracy +
+                         "; in double, frequencies must differ by more than ~1.1e-8 relative)");
   };
   for (int i = 0; i < n; ++i) {
     Scalar kappa(0), largest(0);

@@ -39,12 +39,12 @@ class RestProfile {
     const Scalar j_factorial = boost::math::factorial<Scalar>(static_cast<unsigned>(j));
     if (j <= r) {
       using std::pow;
-      const Scalar alpha(r - j);
+      const auto alpha = static_cast<Scalar>(r - j);
       const Scalar sign = (j % 2 == 0) ? Scalar(1) : Scalar(-1);
-      return scale_ * sign * j_factorial * pow(x * (1 - x), r - j) *
+      return scale_ * sign * j_factorial * pow(x * (1 - x), alpha) *
              boost::math::jacobi(static_cast<unsigned>(j), alpha, alpha, t);
     }
-    const Scalar alpha(j - r);
+    const auto alpha = static_cast<Scalar>(j - r);
     const Scalar sign = (r % 2 == 0) ? Scalar(1) : Scalar(-1);
     return scale_ * sign * j_factorial * boost::math::jacobi(static_cast<unsigned>(2 * r - j), alpha, alpha, t);
   }

@@ -129,7 +129,7 @@ OscillatorState<Scalar> quadrature_step(const Eigen::Matrix<Scalar, Eigen::Dynam
   const Scalar damped = omega * sqrt(1 - zeta * zeta), decay = zeta * omega;
   const auto degree = static_cast<int>(c.size()) - 1;
   const int panels = degree / 12 + 1 + static_cast<int>(ceil(omega * width / 2));
-  const Scalar panel_width = width / panels;
+  const Scalar panel_width = width / static_cast<Scalar>(panels);
   Scalar deflection(0), rate(0);
   for (int p = 0; p < panels; ++p) {
     const Scalar middle = panel_width * (Scalar(p) + Scalar(0.5)), half = panel_width / 2;
