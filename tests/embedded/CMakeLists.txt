@@ -31,3 +31,13 @@ add_custom_target(flexarm_generated_plan_headers DEPENDS ${generated_headers})
 flexarm_add_test(${CMAKE_CURRENT_SOURCE_DIR}/test_table_header.cpp)
 target_include_directories(test_table_header PRIVATE ${FLEXARM_GENERATED_DIR})
 add_dependencies(test_table_header flexarm_generated_plan_headers)
+
+# docs/embedded.md's example loop, built for the host against a written header.
+add_executable(embedded_example ${PROJECT_SOURCE_DIR}/docs/embedded_example.cpp)
+target_include_directories(embedded_example PRIVATE ${PROJECT_SOURCE_DIR}/include ${FLEXARM_GENERATED_DIR})
+target_link_libraries(embedded_example PRIVATE flexarm_warnings)
+target_compile_options(embedded_example PRIVATE -fno-exceptions -fno-rtti -Wdouble-promotion)
+add_dependencies(embedded_example flexarm_generated_plan_headers)
+add_test(NAME docs_embedded_example COMMAND embedded_example)
+set_tests_properties(docs_embedded_example PROPERTIES
+  PASS_REGULAR_EXPRESSION "peak torque 2\\.78[0-9]* N m \\(table: 2\\.78[0-9]*\\), final angle 1\\.5707[0-9]* rad")
