@@ -24,7 +24,7 @@ struct TableShape {
   int coefficients = 0;  ///< degree + 1
   bool parity_split = false;
   bool has_tip_angle = false;
-  std::size_t rows() const noexcept { return static_cast<std::size_t>(11 + 3 * modes); }
+  std::size_t rows() const noexcept { return 11 + 3 * static_cast<std::size_t>(modes); }
 };
 
 // The rows of Plan::coefficients() for n modes: tau, y, theta, theta'', delta_i, delta_i'', then tau', y', theta',
