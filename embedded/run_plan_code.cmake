@@ -8,11 +8,15 @@ foreach(forbidden malloc _malloc_r free _sbrk __cxa_throw __cxa_allocate_excepti
     message(FATAL_ERROR "${name}: ${forbidden} is linked in")
   endif()
 endforeach()
-string(REGEX MATCH "[0-9a-f]+ ([0-9a-f]+) [VRr] ${PLAN}\n" table "${symbols}")
+string(REGEX MATCH "([0-9a-f]+) ([0-9a-f]+) [VRr] ${PLAN}\n" table "${symbols}")
 if(NOT table)
+  message(FATAL_ERROR "${name}: no table ${PLAN} in read-only data")
+endif()
+math(EXPR table_address "0x${CMAKE_MATCH_1}")
+math(EXPR table_bytes "0x${CMAKE_MATCH_2}")
+if(table_address GREATER_EQUAL 536870912)  # flash ends where the RAM begins, at 0x20000000
   message(FATAL_ERROR "${name}: the table ${PLAN} is not in read-only memory (flash)")
 endif()
-math(EXPR table_bytes "0x${CMAKE_MATCH_1}")
 execute_process(COMMAND ${SIZE} ${ELF} OUTPUT_VARIABLE sizes)
 message("${sizes}${PLAN}: ${table_bytes} bytes of table in flash")
 execute_process(COMMAND timeout 60 ${QEMU} -M mps2-an386 -cpu cortex-m4 -nographic -monitor none -serial null
