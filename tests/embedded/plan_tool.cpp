@@ -31,7 +31,7 @@ int write_header(int modes, const std::string& scalar, const std::string& name, 
 /// within `tolerance` of the move, and a 1 kHz sampling of [0, T] plus one sample after it.
 int check_log(int modes, const std::string& scalar, const std::string& file) {
   const auto plan = paper_plan(modes);
-  // float: eps 6e-8, each coefficient rounded once and ~degree terms summed (README of docs/embedded.md);
+  // float: eps 6e-8, each coefficient rounded once and ~degree terms summed (docs/embedded.md, Accuracy);
   // double: the table's own rounding is ~1e-15, the printed %.17g is exact.
   const double tolerance = scalar == "float" ? 1e-5 : 1e-12;
   const double move = 1.5707963267948966, peak = plan.peak_torque();
