@@ -45,3 +45,5 @@ set_tests_properties(readme_example_plan PROPERTIES PASS_REGULAR_EXPRESSION "pea
 # The docs stay honest: links and named paths in README.md and docs/*.md exist, the README stays a front page
 # (<= 300 lines) and shows docs/example_plan.cpp verbatim.
 add_test(NAME docs_links_and_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.sh ${PROJECT_SOURCE_DIR})
+
+add_subdirectory(embedded)

@@ -1,0 +1,43 @@
+# The plan table for targets without the core (flexarm/embedded/plan_table.hpp).
+
+# Compile-only: with nothing but include/ on the path (no Eigen, no Boost), as freestanding code without exceptions
+# or RTTI; a warning is an error, so a float expression promoted to double fails the build.
+add_library(flexarm_freestanding_check OBJECT freestanding_check.cpp)
+target_include_directories(flexarm_freestanding_check PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_compile_features(flexarm_freestanding_check PRIVATE cxx_std_17)
+target_compile_options(flexarm_freestanding_check PRIVATE
+  -ffreestanding -fno-exceptions -fno-rtti -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion -Werror)
+
+# The host tool: writes the paper's plan as a header for the target, checks what the target printed.
+add_executable(flexarm_plan_tool plan_tool.cpp)
+target_link_libraries(flexarm_plan_tool PRIVATE flexarm::flexarm flexarm_warnings)
+
+# Headers written by the tool at build time, compiled by the round-trip test below (and by the firmware).
+set(FLEXARM_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated CACHE INTERNAL "Generated plan headers")
+set(generated_headers "")
+foreach(modes 3 10)
+  foreach(scalar float double)
+    set(header ${FLEXARM_GENERATED_DIR}/paper_plan_${modes}_${scalar}.hpp)
+    add_custom_command(OUTPUT ${header}
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${FLEXARM_GENERATED_DIR}
+      COMMAND flexarm_plan_tool header ${modes} ${scalar} paper_plan_${modes}_${scalar} ${header}
+      DEPENDS flexarm_plan_tool
+      COMMENT "Writing the paper's plan (n_e = ${modes}, ${scalar}) as a C++ header")
+    list(APPEND generated_headers ${header})
+  endforeach()
+endforeach()
+add_custom_target(flexarm_generated_plan_headers DEPENDS ${generated_headers})
+
+flexarm_add_test(${CMAKE_CURRENT_SOURCE_DIR}/test_table_header.cpp)
+target_include_directories(test_table_header PRIVATE ${FLEXARM_GENERATED_DIR})
+add_dependencies(test_table_header flexarm_generated_plan_headers)
+
+# docs/embedded.md's example loop, built for the host against a written header.
+add_executable(embedded_example ${PROJECT_SOURCE_DIR}/docs/embedded_example.cpp)
+target_include_directories(embedded_example PRIVATE ${PROJECT_SOURCE_DIR}/include ${FLEXARM_GENERATED_DIR})
+target_link_libraries(embedded_example PRIVATE flexarm_warnings)
+target_compile_options(embedded_example PRIVATE -fno-exceptions -fno-rtti -Wdouble-promotion)
+add_dependencies(embedded_example flexarm_generated_plan_headers)
+add_test(NAME docs_embedded_example COMMAND embedded_example)
+set_tests_properties(docs_embedded_example PROPERTIES
+  PASS_REGULAR_EXPRESSION "peak torque 2\\.78[0-9]* N m \\(table: 2\\.78[0-9]*\\), final angle 1\\.5707[0-9]* rad")
