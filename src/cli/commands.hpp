@@ -45,6 +45,8 @@ struct PlanOptions {
   std::string profile = "polynomial";  ///< or "bang-coast-bang" (plan --profile)
   double transition = 0.1, coast = 0;  ///< bang-coast-bang shape (fractions of T)
   bool shape_given = false;            ///< --transition or --coast on the command line (they need bang-coast-bang)
+  std::optional<std::string> export_name;    ///< --name: the exported plan's C++ identifier (--format cpp)
+  std::optional<std::string> export_scalar;  ///< --scalar: float (default) or double (--format cpp)
 };
 
 struct SimulateOptions {

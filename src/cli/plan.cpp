@@ -1,8 +1,10 @@
 // flexarm plan: the plan sampled at the rate (CSV, or JSON with the summary and the modal data), and its plot.
 #include <cmath>
+#include <flexarm/embedded/table_header.hpp>
 #include <nlohmann/json.hpp>
 
 #include "arm_model.hpp"
+#include "cli_error.hpp"
 #include "commands.hpp"
 #include "gnuplot.hpp"
 #include "output.hpp"
@@ -25,10 +27,23 @@ Figure plan_figure(const Table& table, const std::string& title) {
   return {torque, angles};
 }
 
+/// --name and --scalar for --format cpp, checked before any work so that a bad flag costs nothing and writes nothing.
+void check_export_flags(const PlanOptions& options, const std::string& format) {
+  if (format != "cpp" && (options.export_name || options.export_scalar))
+    throw UsageError(std::string(options.export_name ? "--name" : "--scalar") + " applies only to --format cpp");
+  try {
+    if (options.export_name) embedded::validate_identifier(*options.export_name);
+    if (options.export_scalar) embedded::table_scalar_from_name(*options.export_scalar);
+  } catch (const InvalidInput& error) {
+    throw UsageError(std::string("--") + error.what());
+  }
+}
+
 }  // namespace
 
 void run_plan(const CommonOptions& common, const PlanOptions& options) {
-  const std::string format = chosen_format(common.format, {"csv", "json"});
+  const std::string format = chosen_format(common.format, {"csv", "json", "cpp"});
+  check_export_flags(options, format);
   check_output_path(common.output);
   check_output_path(common.plot);
   const std::vector<double> times = plan_times(options);
@@ -46,6 +61,9 @@ void run_plan(const CommonOptions& common, const PlanOptions& options) {
   std::string content;
   if (format == "csv") {
     content = to_csv(table);
+  } else if (format == "cpp") {
+    content = embedded::plan_table_header(plan, options.export_name.value_or("flexarm_plan"),
+                                          embedded::table_scalar_from_name(options.export_scalar.value_or("float")));
   } else {
     nlohmann::json summary = {{"duration", plan.duration()},
                               {"initial_angle", options.from_deg * kDegree},

@@ -98,6 +98,14 @@ void add_profile_options(CLI::App& app, cli::PlanOptions& plan) {
       ->type_name("X")->each(note_shape);
 }
 
+void add_export_options(CLI::App& app, cli::PlanOptions& plan) {
+  const char* group = "Export (--format cpp: a C++ header defining the plan table, docs/embedded.md)";
+  app.add_option("--name", plan.export_name, "the plan's C++ identifier (default flexarm_plan)")
+      ->group(group)->type_name("NAME");
+  app.add_option("--scalar", plan.export_scalar, "the table's scalar type: float (default) or double")
+      ->group(group)->type_name("TYPE");
+}
+
 void add_simulate_options(CLI::App& app, cli::SimulateOptions& sim) {
   const char* plant = "Plant (the simulated arm)";
   app.add_option("--plant-modes", sim.plant_modes, "modes of the simulated arm (default: --modes)")
@@ -151,12 +159,14 @@ const Subcommand kSubcommands[] = {
      "Example: flexarm modes --modes 5 --payload-mass 0.2",
      [](CLI::App&, CommandLine&) {}, [](const CommandLine& line) { cli::run_modes(line.common); }},
     {"plan", "the rest-to-rest (or state-to-state) plan sampled at a rate, as CSV",
-     "csv (default) or json (summary, modal data and samples)",
+     "csv (default), json (summary, modal data and samples) or cpp (a C++ header: the plan table)",
      "CSV columns: t,tau,y,theta,theta_dot,theta_c,theta_c_dot,y_tip,delta_1..delta_N,delta_dot_1..delta_dot_N\n"
-     "Example: flexarm plan --to 45 --time 1 --rate 10000 -o move.csv --plot move.svg",
+     "Example: flexarm plan --to 45 --time 1 --rate 10000 -o move.csv --plot move.svg\n"
+     "Example: flexarm plan --format cpp --name paper_move -o paper_move.hpp   (for a microcontroller)",
      [](CLI::App& app, CommandLine& line) {
        add_plan_options(app, line.plan);
        add_profile_options(app, line.plan);
+       add_export_options(app, line.plan);
      },
      [](const CommandLine& line) { cli::run_plan(line.common, line.plan); }},
     {"simulate", "the plan run through the CVODE simulator, with residual vibration after T",

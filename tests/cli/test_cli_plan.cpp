@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
+#include "flexarm/embedded/table_header.hpp"
 #include "flexarm/planner.hpp"
 #include "table.hpp"
 
@@ -182,4 +183,18 @@ TEST_CASE("plan --plot writes an SVG beside the CSV") {
   const std::string svg = cli_test::read_file(folder + "/p.svg");
   CHECK(svg.find("<svg") != std::string::npos);
   CHECK(svg.find("<path") != std::string::npos);
+}
+
+TEST_CASE("plan --format cpp writes the plan table as a header that reads back as the library's table") {
+  // The header's numbers are the float table fill_plan_table() gives, written to read back exactly: compare the
+  // exported text with the library's own writer on the same plan (the firmware tests compile and run it).
+  const auto result = run({"plan", "--format", "cpp", "--name", "paper_move"});
+  REQUIRE(result.status == 0);
+  CHECK(result.err.empty());
+  CHECK(result.out == flexarm::embedded::plan_table_header(paper_plan(), "paper_move",
+                                                           flexarm::embedded::TableScalar::float32));
+  const auto in_double = run({"plan", "--format", "cpp", "--scalar", "double", "--modes", "10", "--time", "2"});
+  REQUIRE(in_double.status == 0);
+  CHECK(in_double.out == flexarm::embedded::plan_table_header(paper_plan(2, 10), "flexarm_plan",
+                                                              flexarm::embedded::TableScalar::float64));
 }

@@ -18,10 +18,20 @@ set(generated_headers "")
 foreach(modes 3 10)
   foreach(scalar float double)
     set(header ${FLEXARM_GENERATED_DIR}/paper_plan_${modes}_${scalar}.hpp)
+    # Written by the tool's own export (flexarm plan --format cpp) where the tool is built, so that what runs on the
+    # target is what a user exports; the comparisons then use the library's plan (flexarm_plan_tool), a second path.
+    if(TARGET flexarm_cli)
+      set(writer flexarm_cli plan --modes ${modes} --format cpp --scalar ${scalar} --name paper_plan_${modes}_${scalar}
+          -o ${header})
+      set(writer_target flexarm_cli)
+    else()
+      set(writer flexarm_plan_tool header ${modes} ${scalar} paper_plan_${modes}_${scalar} ${header})
+      set(writer_target flexarm_plan_tool)
+    endif()
     add_custom_command(OUTPUT ${header}
       COMMAND ${CMAKE_COMMAND} -E make_directory ${FLEXARM_GENERATED_DIR}
-      COMMAND flexarm_plan_tool header ${modes} ${scalar} paper_plan_${modes}_${scalar} ${header}
-      DEPENDS flexarm_plan_tool
+      COMMAND ${writer}
+      DEPENDS ${writer_target}
       COMMENT "Writing the paper's plan (n_e = ${modes}, ${scalar}) as a C++ header")
     list(APPEND generated_headers ${header})
   endforeach()
