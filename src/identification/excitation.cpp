@@ -138,7 +138,8 @@ Excitation excite(const ExcitationRequest& request) {
                   request.low_hz, "(0, " + detail::format_value(nyquist) + ") Hz (below the Nyquist frequency)");
   detail::require(std::isfinite(request.high_hz) && request.high_hz > request.low_hz && request.high_hz < nyquist,
                   "high_hz", request.high_hz,
-                  "(" + detail::format_value(request.low_hz) + ", " + detail::format_value(nyquist) + ") Hz");
+                  "(" + detail::format_value(request.low_hz) + ", " + detail::format_value(nyquist) +
+                      ") Hz (below the Nyquist frequency)");
   const double resolution = rate / period_samples;
   const int first = std::max(1, static_cast<int>(std::ceil(request.low_hz / resolution - 1e-9)));
   const int last = std::min(period_samples / 2 - 1, static_cast<int>(std::floor(request.high_hz / resolution + 1e-9)));

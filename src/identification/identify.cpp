@@ -38,7 +38,7 @@ double sample_period_of(const std::vector<double>& t) {
 
 void validate(const std::vector<double>& t, const std::vector<double>& tau, const std::vector<double>& theta_c,
               const IdentificationOptions& options) {
-  require(t.size() >= 64, "t", t.size(), "at least 64 samples");
+  require(t.size() >= 64, "t", std::to_string(t.size()) + " samples", "at least 64 samples");
   if (tau.size() != t.size())
     flexarm::detail::throw_size("tau", static_cast<long long>(tau.size()),
                                 std::to_string(t.size()) + " (one per time)");
@@ -117,7 +117,8 @@ IdentifiedModel identify(const std::vector<double>& t, const std::vector<double>
   require(std::isfinite(options.low_hz) && options.low_hz > 0 && options.low_hz < nyquist, "low_hz", options.low_hz,
           "(0, " + format_value(nyquist) + ") Hz (below the Nyquist frequency)");
   require(std::isfinite(options.high_hz) && options.high_hz > options.low_hz && options.high_hz < nyquist, "high_hz",
-          options.high_hz, "(" + format_value(options.low_hz) + ", " + format_value(nyquist) + ") Hz");
+          options.high_hz,
+          "(" + format_value(options.low_hz) + ", " + format_value(nyquist) + ") Hz (below the Nyquist frequency)");
 
   std::vector<std::string> warnings;
   detail::Record record{&tau, &theta_c, options.tip_sensor == TipSensor::none ? nullptr : &options.tip, h};

@@ -45,6 +45,8 @@ std::string to_parameter_yaml(const IdentifiedModel& identified, const std::stri
   out << "# flexarm identified modal model (" << m.modes() << " modes";
   if (!source.empty()) out << " from " << source;
   out << "); comments give standard uncertainties (1 sigma)\n";
+  out << "# data convention: tau[k] held on [t_k, t_k + h) (zero-order hold), theta_c[k] measured at t_k before "
+         "tau[k] acts\n";
   out << "# fit: weighted residual chi^2/dof = " << two_digits(identified.weighted_residual) << " ("
       << identified.degrees_of_freedom << " degrees of freedom), "
       << (identified.periodic ? std::to_string(identified.averages) + " periods averaged"

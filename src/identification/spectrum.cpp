@@ -127,15 +127,20 @@ std::optional<int> detect_period(const std::vector<double>& torque, int min_peri
   fft.inv(correlation, spectrum);
   if (!(correlation[0] > 0)) return std::nullopt;
   const std::size_t max_lag = n / static_cast<std::size_t>(std::max(1, min_periods));
+  // Normalised by the overlap, so a lag of a period reads ~1 however long the record.
+  const auto normalised = [&](std::size_t lag) {
+    return correlation[lag] / correlation[0] * static_cast<double>(n) / static_cast<double>(n - lag);
+  };
   bool fell = false;
   for (std::size_t lag = 1; lag <= max_lag; ++lag) {
-    // Normalised by the overlap, so a lag of a period reads ~1 however long the record.
-    const double r = correlation[lag] / correlation[0] * static_cast<double>(n) / static_cast<double>(n - lag);
+    const double r = normalised(lag);
     if (r < 0.5) fell = true;
     if (fell && r > 0.9) {
+      // The peak's highest lag over the whole stretch above 0.9: a narrow band's peak is as wide as its period
+      // over its bandwidth (some 100 samples for 10 Hz at 1 kHz).
       std::size_t best = lag;
-      for (std::size_t j = lag; j <= std::min(max_lag, lag + 8); ++j)
-        if (correlation[j] / static_cast<double>(n - j) > correlation[best] / static_cast<double>(n - best)) best = j;
+      for (std::size_t j = lag; j <= max_lag && normalised(j) > 0.9; ++j)
+        if (normalised(j) > normalised(best)) best = j;
       return static_cast<int>(best);
     }
   }

@@ -299,3 +299,21 @@ TEST_CASE("a record treated as not periodic: the Welch estimate is never silent"
     CHECK(std::string(error.what()).find("asked for") != std::string::npos);
   }
 }
+
+TEST_CASE("the period of a narrow-band excitation is detected exactly") {
+  // 1-10 Hz: the torque's autocorrelation peak at the period is ~100 samples wide, and its top must be found, not
+  // the first lag above 0.9 (which read 2496 samples for the true 2500, 0.4006 Hz lines).
+  auto narrow = request(10);
+  narrow.high_hz = 10;
+  const Excitation e = excite(narrow);
+  REQUIRE(e.period_samples == 2500);
+  const auto data = testing::measure(testing::simulate_experiment(ten_mode_arm(), e), 1.0);
+  IdentificationOptions options;
+  options.modes = 1;
+  options.high_hz = 10;
+  const auto id = run_identification(data, options);
+  CHECK(id.periodic);
+  CHECK(id.resolution_hz == Approx(0.4).epsilon(1e-12));  // 1000 Hz / 2500 samples, to rounding
+  const Errors errors = errors_of(id, ten_mode_arm().truncated(1), false);
+  CHECK(errors.frequency < 2e-4);  // the library's requirement (test above)
+}
