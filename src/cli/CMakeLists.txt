@@ -1,8 +1,12 @@
 # The flexarm command-line tool: a small static library (parameters, tables, atomic output, gnuplot, the
 # subcommands, and run_cli(), the whole tool as a function) and the executable `flexarm`, which calls it.
-# Needs flexarm::simulation.
+# Needs flexarm::simulation (and flexarm::identification, for excite and identify).
 if(NOT TARGET flexarm_simulation)
   message(STATUS "flexarm: the command-line tool needs flexarm::simulation (FLEXARM_BUILD_SIMULATION); not built")
+  return()
+endif()
+if(NOT TARGET flexarm_identification)
+  message(STATUS "flexarm: the command-line tool needs flexarm::identification (FLEXARM_BUILD_IDENTIFICATION); not built")
   return()
 endif()
 
@@ -12,10 +16,11 @@ find_package(nlohmann_json 3.2 REQUIRED)
 
 add_library(flexarm_cli_lib STATIC
   parameters.cpp arm_model.cpp instantiations.cpp table.cpp output.cpp gnuplot.cpp report.cpp plan_sampling.cpp
-  commands.cpp modes.cpp plan.cpp simulate.cpp figures.cpp run_cli.cpp)
+  commands.cpp modes.cpp plan.cpp simulate.cpp figures.cpp run_cli.cpp
+  csv_input.cpp identification_flags.cpp excite.cpp identify.cpp identify_report.cpp)
 target_include_directories(flexarm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flexarm_cli_lib
-  PUBLIC flexarm::flexarm flexarm::simulation nlohmann_json::nlohmann_json
+  PUBLIC flexarm::flexarm flexarm::simulation flexarm::identification nlohmann_json::nlohmann_json
   PRIVATE CLI11::CLI11 flexarm_warnings)
 # yaml-cpp from its archive when FLEXARM_STATIC_DEPENDENCIES (cmake/flexarmStaticArchives.cmake): with SUNDIALS and
 # CLP linked likewise, `flexarm` loads the C++ runtime only and starts about as fast as a hello-world.

@@ -89,6 +89,7 @@ std::string gnuplot_script(const Figure& figure, const std::string& svg_path, st
     script += "set xlabel " + quoted(plot.xlabel) + "\nset ylabel " + quoted(plot.ylabel) + "\n";
     script += plot.equal_axes ? "set size ratio -1\n" : "set size noratio\n";
     script += plot.key == "off" ? std::string("unset key\n") : "set key " + plot.key + " box opaque\n";
+    if (plot.log_x) script += "set logscale x\n";
     script += "plot ";
     for (std::size_t s = 0; s < plot.series.size(); ++s) {
       const Series& series = plot.series[s];
@@ -98,6 +99,7 @@ std::string gnuplot_script(const Figure& figure, const std::string& svg_path, st
       script += series.title.empty() ? std::string(" notitle") : " title " + quoted(series.title);
     }
     script += "\n";
+    if (plot.log_x) script += "unset logscale x\n";
   }
   if (figure.size() > 1) script += "unset multiplot\n";
   script += "unset output\n";

@@ -23,6 +23,7 @@ struct Plot {
   std::vector<Series> series;
   bool equal_axes = false;  ///< same scale on x and y (pictures of the arm)
   std::string key = "top left";  ///< gnuplot's key position; "off" for none
+  bool log_x = false;            ///< a logarithmic x axis (frequency responses)
 };
 
 /// The gnuplot program: $FLEXARM_GNUPLOT if set, else `gnuplot` found on PATH; empty if absent.

@@ -14,6 +14,7 @@
 #include "cli_error.hpp"
 #include "commands.hpp"
 #include "compare_command.hpp"
+#include "identification_commands.hpp"
 #include "version.hpp"
 
 namespace cli = flexarm::cli;
@@ -134,6 +135,8 @@ struct CommandLine {
   cli::SimulateOptions simulate;
   std::string folder;  ///< figures --out
   cli::CompareCommandOptions compare;
+  cli::ExciteOptions excite;
+  cli::IdentifyOptions identify;
 };
 
 /// A subcommand: its name and help, the flags it takes besides the common ones, and what it runs once parsed.
@@ -175,6 +178,18 @@ const Subcommand kSubcommands[] = {
            ->required()->type_name("DIR");
      },
      [](const CommandLine& line) { cli::run_figures(line.common, line.folder); }},
+    {"excite", "a periodic multisine torque for identifying the arm, as CSV t,tau (zero-order hold)",
+     "csv (the only format)",
+     "The report (crest factor, rms, peak, the arm's excursion) goes to stderr (to stdout when -o is given).\n"
+     "Example: flexarm excite --band 1,80 --duration 40 --rate 1000 --torque-limit 1 -o exc.csv --plot exc.svg",
+     [](CLI::App& app, CommandLine& line) { cli::add_excite_options(app, line.excite); },
+     [](const CommandLine& line) { cli::run_excite(line.common, line.excite); }},
+    {"identify", "the modal model from a measured CSV t,tau,theta_c, as the parameter file --params reads",
+     "yaml (default: the parameter file) or json",
+     "The report (each value +- its standard uncertainty) goes to stderr (to stdout when -o is given).\n"
+     "Example: flexarm identify --data run.csv --modes 3 --band 1,80 -o arm.yaml --plot fit.svg",
+     [](CLI::App& app, CommandLine& line) { cli::add_identify_options(app, line.identify); },
+     [](const CommandLine& line) { cli::run_identify(line.common, line.identify); }},
 #ifdef FLEXARM_OPTIMIZATION_HAS_COMPARE  // compare_command.cpp is built with flexarm::optimization only
     {"compare", "flexarm's profiles against ZV/ZVD/EI input shaping: time or peak, RMS, residual vibration",
      "table (default) or json", "Example: flexarm compare --torque-limit 1 --curves residual.csv --plot residual.svg",
