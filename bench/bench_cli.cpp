@@ -3,6 +3,8 @@
 // `flexarm --version` (start-up and argument parsing only); and the work alone, the same command through
 // run_cli() inside this process. Start-up is the process's time less the in-process one. The processes' own CPU
 // time is the counter child_cpu_ms (the CPU column is this program's).
+// Also the whole `flexarm identify` process on a 40 s, 1 kHz record (the fit of bench_identification.cpp, plus
+// reading the CSV and writing the parameter file).
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
 #include <spawn.h>
@@ -15,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "../tests/cli/experiment_files.hpp"
 #include "run_cli.hpp"
 
 #ifndef FLEXARM_CLI_BINARY
@@ -98,6 +101,36 @@ void BM_run_cli_plan(benchmark::State& state) {
   state.counters["rows"] = static_cast<double>(2 * state.range(0) + 1);
 }
 
+/// A 40 s, 1 kHz record of the 1-80 Hz experiment on the simulated 10-mode arm (tests/identification), made once:
+/// the torque `flexarm excite` wrote, the arm's measured response beside it.
+const std::string& identification_record() {
+  static const std::string path = [] {
+    const std::string torque = scratch() + "/exc.csv", record = scratch() + "/run.csv";
+    std::vector<std::string> args = {"flexarm", "excite", "--band", "1,80", "--duration", "40", "--rate", "1000",
+                                     "--torque-limit", "1", "-o", torque};
+    std::vector<char*> argv;
+    for (auto& arg : args) argv.push_back(arg.data());
+    std::ostringstream out, err;
+    if (flexarm::cli::run_cli(static_cast<int>(argv.size()), argv.data(), out, err) != 0) return std::string();
+    const double rate = 1000;
+    cli_test::write_record(record, flexarm::testing::measure(flexarm::testing::simulate_experiment(
+                                       flexarm::testing::ten_mode_arm(), cli_test::excitation_from_csv(torque, rate)),
+                                                             1.0));
+    return record;
+  }();
+  return path;
+}
+
+/// The whole `flexarm identify` process on that record: read 40000 rows, fit, write the parameter file.
+void BM_flexarm_identify(benchmark::State& state) {
+  const std::string& record = identification_record();
+  if (record.empty()) {
+    state.SkipWithError("flexarm excite failed");
+    return;
+  }
+  time_process(state, {FLEXARM_CLI_BINARY, "identify", "--data", record, "-o", scratch() + "/arm.yaml"});
+}
+
 }  // namespace
 
 BENCHMARK(BM_true)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -105,3 +138,4 @@ BENCHMARK(BM_hello_world)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_flexarm_version)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_flexarm_plan)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_run_cli_plan)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_flexarm_identify)->Unit(benchmark::kMillisecond)->UseRealTime();
