@@ -7,6 +7,8 @@ option(FLEXARM_BUILD_SIMULATION "Build flexarm::simulation (links SUNDIALS CVODE
 option(FLEXARM_BUILD_CLI "Build the flexarm command-line tool (needs the simulation)" ${PROJECT_IS_TOP_LEVEL})
 option(FLEXARM_BUILD_OPTIMIZATION "Build flexarm::optimization (links COIN-OR CLP)" ${PROJECT_IS_TOP_LEVEL})
 option(FLEXARM_BUILD_IDENTIFICATION "Build flexarm::identification (excitation and modal identification)" ${PROJECT_IS_TOP_LEVEL})
+option(FLEXARM_BUILD_PYTHON "Build the Python module flexarm (pybind11; skipped when pybind11 or NumPy is missing)"
+  ${PROJECT_IS_TOP_LEVEL})
 option(FLEXARM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang; the `fuzz` preset)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -73,6 +75,10 @@ install(FILES
 if(FLEXARM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# After the optional libraries, whose targets it binds when they exist, and after the tests (its pytest suite).
+if(FLEXARM_BUILD_PYTHON AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt")
+  add_subdirectory(python)
 endif()
 if(FLEXARM_BUILD_BENCHMARKS)
   add_subdirectory(bench)

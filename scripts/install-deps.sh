@@ -10,6 +10,7 @@ packages=(
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   gnuplot-nox
   coinor-libclp-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module (python/) and its tests
   clang libclang-rt-14-dev clang-tidy cppcheck  # scripts/check.sh: sanitizers, libFuzzer, static analysis
 )
 

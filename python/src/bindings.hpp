@@ -1,0 +1,52 @@
+/// @file
+/// What the binding files of the Python module share: the bind_* function of each subject, the conversions
+/// between NumPy arrays and Eigen vectors, and the one instantiation of the library's templates (plan.cpp).
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "flexarm/flexarm.hpp"
+#include "flexarm/planner.hpp"
+
+extern template class flexarm::Plan<double>;
+extern template class flexarm::ModalModel<double>;
+extern template class flexarm::BeamModes<double>;
+
+namespace flexarm::python {
+
+namespace py = pybind11;
+
+/// A float64 array, converted from any sequence of numbers (copies only when it must).
+using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+void bind_errors(py::module_& module);
+void bind_model(py::module_& module);
+void bind_plan(py::module_& module);
+void bind_simulation(py::module_& module);
+void bind_optimization(py::module_& module);
+void bind_identification(py::module_& module);
+void bind_parameters(py::module_& module);
+
+/// A copy of the vector as a new 1-D array.
+py::array_t<double> to_array(const Eigen::VectorXd& vector);
+py::array_t<double> to_array(const std::vector<double>& values);
+
+/// A 1-D sequence of numbers as a vector. @throws InvalidInput naming `field` for another shape.
+Eigen::VectorXd to_vector(const DoubleArray& values, const char* field);
+std::optional<Eigen::VectorXd> to_vector(const std::optional<DoubleArray>& values, const char* field);
+std::vector<double> to_std_vector(const DoubleArray& values, const char* field);
+
+/// True for what `torque(t)` and `sample(t)` evaluate element by element (an array, a list or a tuple).
+bool is_array_like(const py::handle& value);
+
+/// tau_d at each of `count` times into `out`, as Plan::torque(t) computes it, several times at once.
+void torque_batch(const Plan<double>& plan, const double* times, double* out, std::size_t count) noexcept;
+
+}  // namespace flexarm::python

@@ -1,0 +1,109 @@
+// The arm (ArmParameters, paper_arm) and its modal model (ModalModel, eqs. (2)-(3)), with keyword arguments.
+#include <sstream>
+
+#include "bindings.hpp"
+
+namespace flexarm::python {
+namespace {
+
+using Model = ModalModel<double>;
+
+std::string describe(const ArmParameters<double>& arm) {
+  std::ostringstream text;
+  text.precision(17);
+  text << "ArmParameters(length=" << arm.length() << ", linear_density=" << arm.linear_density()
+       << ", flexural_rigidity=" << arm.flexural_rigidity() << ", hub_inertia=" << arm.hub_inertia()
+       << ", payload_mass=" << arm.payload_mass() << ", payload_inertia=" << arm.payload_inertia() << ")";
+  return text.str();
+}
+
+ArmParameters<double> make_arm(double length, double linear_density, double flexural_rigidity, double hub_inertia,
+                               double payload_mass, double payload_inertia) {
+  ArmData<double> data;
+  data.length = length;
+  data.linear_density = linear_density;
+  data.flexural_rigidity = flexural_rigidity;
+  data.hub_inertia = hub_inertia;
+  data.payload_mass = payload_mass;
+  data.payload_inertia = payload_inertia;
+  return ArmParameters<double>(data);
+}
+
+}  // namespace
+
+void bind_model(py::module_& module) {
+  py::class_<ArmParameters<double>>(module, "ArmParameters",
+                                    "The arm's physical data in SI units (paper Sect. II), validated on construction.")
+      .def(py::init(&make_arm), py::arg("length"), py::arg("linear_density"), py::arg("flexural_rigidity"),
+           py::arg("hub_inertia") = 0.0, py::arg("payload_mass") = 0.0, py::arg("payload_inertia") = 0.0,
+           "ArmParameters(length, linear_density, flexural_rigidity, hub_inertia=0, payload_mass=0, "
+           "payload_inertia=0)\n\n"
+           "l [m], rho [kg/m] and EI [N m^2] must be finite and > 0; J0 [kg m^2], Mp [kg] and Jp [kg m^2] finite "
+           "and >= 0.\nRaises InvalidInput (a ValueError) naming the first field out of range.")
+      .def_property_readonly("length", &ArmParameters<double>::length, "l [m]")
+      .def_property_readonly("linear_density", &ArmParameters<double>::linear_density, "rho [kg/m]")
+      .def_property_readonly("flexural_rigidity", &ArmParameters<double>::flexural_rigidity, "EI [N m^2]")
+      .def_property_readonly("hub_inertia", &ArmParameters<double>::hub_inertia, "J0 [kg m^2]")
+      .def_property_readonly("payload_mass", &ArmParameters<double>::payload_mass, "Mp [kg]")
+      .def_property_readonly("payload_inertia", &ArmParameters<double>::payload_inertia, "Jp [kg m^2]")
+      .def("total_inertia", &ArmParameters<double>::total_inertia,
+           "J = J0 + rho l^3 / 3 + Jp + Mp l^2 [kg m^2], the total inertia about the joint (paper Sect. II).")
+      .def("__repr__", &describe);
+
+  module.def("paper_arm", &paper_arm<double>, "The arm of the paper's Sect. IV (also data/paper_arm.yaml).");
+
+  py::class_<Model>(module, "ModalModel",
+                    "The modal model of eqs. (2)-(3) with modal damping: J theta'' = tau,\n"
+                    "delta_i'' + 2 zeta_i omega_i delta_i' + omega_i^2 delta_i = phi_i'(0) tau.")
+      .def(py::init([](double total_inertia, const DoubleArray& frequencies, const DoubleArray& input_gains,
+                       const std::optional<DoubleArray>& tip_gains, const std::optional<DoubleArray>& damping) {
+             return Model(total_inertia, to_vector(frequencies, "frequencies"), to_vector(input_gains, "input_gains"),
+                          to_vector(tip_gains, "tip_gains"), to_vector(damping, "damping"));
+           }),
+           py::arg("total_inertia"), py::arg("frequencies"), py::arg("input_gains"), py::arg("tip_gains") = py::none(),
+           py::arg("damping") = py::none(),
+           "ModalModel(total_inertia, frequencies, input_gains, tip_gains=None, damping=None)\n\n"
+           "From identified data (the paper's second remark): J [kg m^2], omega_i [rad/s] strictly increasing, "
+           "phi_i'(0) non-zero,\noptionally phi_i(l)/l (without them the tip angle is NaN) and zeta_i in [0, 1) "
+           "(default 0).\nRaises InvalidInput naming the first value out of range.")
+      .def_static(
+          "from_arm",
+          [](const ArmParameters<double>& arm, int modes, const std::optional<DoubleArray>& damping) {
+            return Model::from_arm(arm, modes, to_vector(damping, "damping"));
+          },
+          py::arg("arm"), py::arg("modes"), py::arg("damping") = py::none(),
+          "ModalModel.from_arm(arm, modes, damping=None)\n\n"
+          "The first `modes` beam modes of the arm (Sect. II): J, omega_i, phi_i'(0) and phi_i(l)/l, optionally "
+          "with damping ratios.\nRaises InvalidInput for modes < 1, NumericalLimit when the modes cannot be "
+          "computed accurately.")
+      .def_property_readonly("modes", &Model::modes, "n_e, the number of modes.")
+      .def_property_readonly("total_inertia", &Model::total_inertia, "J [kg m^2].")
+      .def_property_readonly(
+          "frequencies", [](const Model& model) { return to_array(model.frequencies()); },
+          "omega_i [rad/s], strictly increasing (a new array).")
+      .def_property_readonly(
+          "input_gains", [](const Model& model) { return to_array(model.input_gains()); },
+          "phi_i'(0), the input gains of eq. (3) and the weights of the clamped angle, eq. (4).")
+      .def_property_readonly(
+          "tip_gains",
+          [](const Model& model) -> py::object {
+            if (!model.has_tip_gains()) return py::none();
+            return to_array(model.tip_gains());
+          },
+          "phi_i(l)/l, the weights of the tip angle, eq. (5); None when unknown.")
+      .def_property_readonly(
+          "damping", [](const Model& model) { return to_array(model.damping()); }, "zeta_i in [0, 1).")
+      .def_property_readonly("is_damped", &Model::is_damped, "True when some zeta_i is not zero.")
+      .def(
+          "with_damping", [](const Model& model, const DoubleArray& damping) {
+            return model.with_damping(to_vector(damping, "damping"));
+          },
+          py::arg("damping"), "The same model with other damping ratios (validated again).")
+      .def("truncated", &Model::truncated, py::arg("modes"), "The first `modes` modes of this model.")
+      .def("__repr__", [](const Model& model) {
+        return "<flexarm.ModalModel with " + std::to_string(model.modes()) + " modes, J = " +
+               detail::format_value(model.total_inertia()) + " kg m^2>";
+      });
+}
+
+}  // namespace flexarm::python

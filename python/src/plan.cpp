@@ -1,0 +1,233 @@
+// The planners of Sect. III (rest-to-rest, state-to-state, bang-coast-bang) and the Plan they return, evaluated
+// in C++ over whole NumPy arrays with the GIL released. The library's templates are instantiated here, once.
+#include <string>
+
+#include "bindings.hpp"
+#include "flexarm/bang_coast_bang.hpp"
+
+template class flexarm::Plan<double>;
+template class flexarm::ModalModel<double>;
+template class flexarm::BeamModes<double>;
+
+namespace flexarm::python {
+namespace {
+
+using State = ArmState<double>;
+
+/// A state given without deflections is at rest in every mode.
+State with_modes(State state, int modes) {
+  if (state.deflection.size() == 0) state.deflection = Eigen::VectorXd::Zero(modes);
+  if (state.deflection_rate.size() == 0) state.deflection_rate = Eigen::VectorXd::Zero(modes);
+  return state;
+}
+
+State make_state(double angle, double angle_rate, const std::optional<DoubleArray>& deflection,
+                 const std::optional<DoubleArray>& deflection_rate) {
+  State state;
+  state.angle = angle;
+  state.angle_rate = angle_rate;
+  state.deflection = to_vector(deflection, "deflection").value_or(Eigen::VectorXd());
+  state.deflection_rate = to_vector(deflection_rate, "deflection_rate").value_or(Eigen::VectorXd());
+  return state;
+}
+
+/// The times of a sample() or torque() call as a flat float64 array, with the shape the results take.
+DoubleArray times_of(const py::object& t) {
+  auto times = DoubleArray::ensure(t);
+  if (!times) throw py::error_already_set();
+  return times;
+}
+
+py::array_t<double> torque_of(const Plan<double>& plan, const py::object& t) {
+  const DoubleArray times = times_of(t);
+  py::array_t<double> out(std::vector<py::ssize_t>(times.shape(), times.shape() + times.ndim()));
+  const double* in = times.data();
+  double* result = out.mutable_data();
+  const auto count = static_cast<std::size_t>(times.size());
+  {
+    py::gil_scoped_release release;
+    torque_batch(plan, in, result, count);
+  }
+  return out;
+}
+
+/// Every quantity of the plan at each time, keyed as the columns of `flexarm plan`'s CSV (and a few more).
+py::dict sample_of(const Plan<double>& plan, const py::object& t) {
+  const bool scalar = !is_array_like(t);
+  const DoubleArray times = times_of(t);
+  const std::vector<py::ssize_t> shape(times.shape(), times.shape() + times.ndim());
+  const int n = plan.model().modes();
+  std::vector<py::ssize_t> mode_shape = shape;
+  mode_shape.push_back(n);
+  const char* scalar_keys[] = {"t",       "tau",         "tau_dot", "y",          "y_dot",   "theta",
+                               "theta_dot", "theta_ddot", "theta_c", "theta_c_dot", "y_tip", "y_tip_dot"};
+  const char* mode_keys[] = {"delta", "delta_dot", "delta_ddot"};
+  constexpr std::size_t kScalarKeys = sizeof scalar_keys / sizeof *scalar_keys;
+  std::vector<py::array_t<double>> columns;
+  std::vector<double*> column;
+  for (std::size_t k = 0; k < kScalarKeys + 3; ++k) {
+    columns.emplace_back(k < kScalarKeys ? shape : mode_shape);
+    column.push_back(columns.back().mutable_data());
+  }
+  const double* in = times.data();
+  const auto count = static_cast<std::size_t>(times.size());
+  {
+    py::gil_scoped_release release;
+    // tau as the tool's CSV writes it: the real-time evaluator plan.torque(t) (src/cli/plan_sampling.cpp).
+    torque_batch(plan, in, column[1], count);
+    PlanSample<double> sample = plan.make_sample();
+    for (std::size_t j = 0; j < count; ++j) {
+      plan.evaluate(in[j], sample);
+      const double values[] = {in[j],          column[1][j],          sample.torque_rate,   sample.output,
+                               sample.output_rate, sample.angle,       sample.angle_rate,    sample.angle_acceleration,
+                               sample.clamped_angle, sample.clamped_angle_rate, sample.tip_angle, sample.tip_angle_rate};
+      for (std::size_t k = 0; k < kScalarKeys; ++k) column[k][j] = values[k];
+      const auto row = static_cast<std::size_t>(n) * j;
+      for (int i = 0; i < n; ++i) {
+        column[kScalarKeys][row + static_cast<std::size_t>(i)] = sample.deflection(i);
+        column[kScalarKeys + 1][row + static_cast<std::size_t>(i)] = sample.deflection_rate(i);
+        column[kScalarKeys + 2][row + static_cast<std::size_t>(i)] = sample.deflection_acceleration(i);
+      }
+    }
+  }
+  py::dict result;
+  for (std::size_t k = 0; k < kScalarKeys; ++k) {
+    if (scalar)
+      result[scalar_keys[k]] = py::float_(column[k][0]);
+    else
+      result[scalar_keys[k]] = columns[k];
+  }
+  for (std::size_t k = 0; k < 3; ++k) result[mode_keys[k]] = columns[kScalarKeys + k];
+  return result;
+}
+
+RestToRest<double> move_of(double initial_angle, double final_angle, double duration) {
+  RestToRest<double> move;
+  move.initial_angle = initial_angle;
+  move.final_angle = final_angle;
+  move.duration = duration;
+  return move;
+}
+
+const char* kSampleDoc =
+    "sample(t) -> dict\n\n"
+    "Every quantity of the plan at time(s) t [s], keyed as the CSV columns of `flexarm plan`: t, tau, y, theta,\n"
+    "theta_dot, theta_c, theta_c_dot, y_tip, delta, delta_dot, and also tau_dot, y_dot, theta_ddot, y_tip_dot,\n"
+    "delta_ddot. For a float t the scalar quantities are floats; for an array t they are arrays of t's shape.\n"
+    "delta, delta_dot and delta_ddot have one more axis, of length `modes` (shape t.shape + (modes,)).\n"
+    "Outside [0, T] the plan holds its boundary state with zero torque; y_tip is NaN without tip gains.";
+
+}  // namespace
+
+void bind_plan(py::module_& module) {
+  module.attr("MAX_COEFFICIENTS") = kMaxCoefficients;
+  module.attr("MAX_MODES") = kMaxDynamicModes;
+  module.def("minimum_degree", &minimum_degree, py::arg("modes"), py::arg("robust_order") = 1,
+             "4 m n_e + 3: the lowest profile degree eq. (13) allows.");
+  module.def("default_degree", &default_degree, py::arg("modes"), py::arg("robust_order") = 1,
+             "4 m n_e + 7: the default degree (torque and torque rate start and end at zero; 19 for n_e = 3).");
+
+  py::class_<State>(module, "ArmState", "A state of the arm: theta [rad], theta' [rad/s], delta_i and delta_i'.")
+      .def(py::init(&make_state), py::arg("angle") = 0.0, py::arg("angle_rate") = 0.0,
+           py::arg("deflection") = py::none(), py::arg("deflection_rate") = py::none(),
+           "ArmState(angle=0, angle_rate=0, deflection=None, deflection_rate=None)\n\n"
+           "Deflections not given are zero (at rest in every mode of the model it is used with).")
+      .def_readonly("angle", &State::angle, "theta [rad], the pinned angle.")
+      .def_readonly("angle_rate", &State::angle_rate, "theta' [rad/s].")
+      .def_property_readonly(
+          "deflection", [](const State& state) { return to_array(state.deflection); }, "delta_i.")
+      .def_property_readonly(
+          "deflection_rate", [](const State& state) { return to_array(state.deflection_rate); }, "delta_i'.")
+      .def("__repr__", [](const State& state) {
+        return "ArmState(angle=" + detail::format_value(state.angle) +
+               ", angle_rate=" + detail::format_value(state.angle_rate) + ", ...)";
+      });
+
+  py::class_<Plan<double>>(module, "Plan",
+                           "A checked plan: its states start and end as asked, and its torque drives the modal "
+                           "model there (within 1e-6 of the move).\nMade by plan_rest_to_rest(), "
+                           "plan_state_to_state(), plan_bang_coast_bang() and the optimal-profile planners.")
+      .def_property_readonly("duration", &Plan<double>::duration, "T [s].")
+      .def_property_readonly("degree", &Plan<double>::degree, "The polynomial degree of the profile (of each piece).")
+      .def_property_readonly("pieces", &Plan<double>::pieces, "How many polynomial pieces the profile has.")
+      .def_property_readonly("robust_order", &Plan<double>::robust_order, "m, the power of each mode factor.")
+      .def_property_readonly("peak_torque", &Plan<double>::peak_torque, "max |tau_d| over [0, T] [N m].")
+      .def_property_readonly(
+          "breakpoints", [](const Plan<double>& plan) { return to_array(plan.breakpoints()); },
+          "The piece boundaries in time, 0 = t_0 < ... < t_pieces = T [s].")
+      .def_property_readonly("model", &Plan<double>::model, py::return_value_policy::reference_internal,
+                             "The modal model the plan was made for.")
+      .def_property_readonly(
+          "output_coefficients", [](const Plan<double>& plan) { return to_array(plan.output_coefficients()); },
+          "c_i of the design output y = theta + sum c_i delta_i, eq. (8).")
+      .def_property_readonly("initial_state", &Plan<double>::initial_state, "The plan's state at t = 0.")
+      .def_property_readonly("final_state", &Plan<double>::final_state, "The plan's state at t = T.")
+      .def(
+          "torque",
+          [](const Plan<double>& plan, const py::object& t) -> py::object {
+            if (is_array_like(t)) return torque_of(plan, t);
+            return py::float_(plan.torque(t.cast<double>()));
+          },
+          py::arg("t"),
+          "torque(t) -> float or numpy.ndarray\n\n"
+          "tau_d(t) [N m], zero outside [0, T] and for a non-finite t: a float for a float, an array of t's shape\n"
+          "for an array (or list), evaluated in C++ with the GIL released, bit for bit as the C++ Plan::torque().")
+      .def("sample", &sample_of, py::arg("t"), kSampleDoc)
+      .def("__repr__", [](const Plan<double>& plan) {
+        return "<flexarm.Plan T = " + detail::format_value(plan.duration()) + " s, degree " +
+               std::to_string(plan.degree()) + ", " + std::to_string(plan.pieces()) + " piece(s), peak torque " +
+               detail::format_value(plan.peak_torque()) + " N m>";
+      });
+
+  module.def(
+      "plan_rest_to_rest",
+      [](const ModalModel<double>& model, double final_angle, double duration, double initial_angle, int degree,
+         int robust_order) {
+        ProfileOptions options;
+        options.degree = degree;
+        options.robust_order = robust_order;
+        return plan_rest_to_rest(model, move_of(initial_angle, final_angle, duration), options);
+      },
+      py::arg("model"), py::arg("final_angle"), py::arg("duration"), py::arg("initial_angle") = 0.0,
+      py::arg("degree") = 0, py::arg("robust_order") = 1,
+      "plan_rest_to_rest(model, final_angle, duration, initial_angle=0.0, degree=0, robust_order=1) -> Plan\n\n"
+      "The paper's rest-to-rest plan (Sect. III, eq. (13)) from initial_angle to final_angle [rad] in duration T "
+      "[s]:\nthe design output follows a symmetric polynomial of odd `degree` (0: default_degree()), each mode "
+      "factor raised\nto robust_order m (1, 2 or 3). Raises InvalidInput for a bad duration, angle, degree or "
+      "robust order;\nNumericalLimit when the plan cannot be computed accurately in double.");
+
+  module.def(
+      "plan_state_to_state",
+      [](const ModalModel<double>& model, const State& initial, const State& final_state, double duration,
+         int degree) {
+        ProfileOptions options;
+        options.degree = degree;
+        return plan_state_to_state(model, with_modes(initial, model.modes()), with_modes(final_state, model.modes()),
+                                   duration, options);
+      },
+      py::arg("model"), py::arg("initial"), py::arg("final"), py::arg("duration"), py::arg("degree") = 0,
+      "plan_state_to_state(model, initial, final, duration, degree=0) -> Plan\n\n"
+      "A transfer between two ArmStates in duration T [s] (Sect. III, eq. (10)). Raises InvalidInput for a bad\n"
+      "state, duration or degree; NumericalLimit when the plan misses either state by more than 1e-6 of the move.");
+
+  module.def(
+      "plan_bang_coast_bang",
+      [](const ModalModel<double>& model, double final_angle, double duration, double initial_angle,
+         double transition, double coast, int smoothness, int robust_order) {
+        BangCoastBangOptions options;
+        options.transition = transition;
+        options.coast = coast;
+        options.smoothness = smoothness;
+        options.robust_order = robust_order;
+        return plan_bang_coast_bang(model, move_of(initial_angle, final_angle, duration), options);
+      },
+      py::arg("model"), py::arg("final_angle"), py::arg("duration"), py::arg("initial_angle") = 0.0,
+      py::arg("transition") = 0.1, py::arg("coast") = 0.0, py::arg("smoothness") = 0, py::arg("robust_order") = 1,
+      "plan_bang_coast_bang(model, final_angle, duration, initial_angle=0.0, transition=0.1, coast=0.0,\n"
+      "                     smoothness=0, robust_order=1) -> Plan\n\n"
+      "The rest-to-rest plan whose design-output acceleration is shaped accelerate / (coast) / decelerate (the\n"
+      "paper's remark at the end of Sect. III): four smooth transitions of `transition` T each, a coast of "
+      "`coast` T.\nRaises InvalidInput for a shape out of range, NumericalLimit as plan_rest_to_rest().");
+}
+
+}  // namespace flexarm::python
