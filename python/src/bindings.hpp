@@ -43,6 +43,9 @@ Eigen::VectorXd to_vector(const DoubleArray& values, const char* field);
 std::optional<Eigen::VectorXd> to_vector(const std::optional<DoubleArray>& values, const char* field);
 std::vector<double> to_std_vector(const DoubleArray& values, const char* field);
 
+/// The move theta_i -> theta_f in T, as the planners take it.
+RestToRest<double> rest_to_rest(double initial_angle, double final_angle, double duration);
+
 /// True for what `torque(t)` and `sample(t)` evaluate element by element (an array, a list or a tuple).
 bool is_array_like(const py::handle& value);
 

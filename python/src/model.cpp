@@ -1,6 +1,4 @@
 // The arm (ArmParameters, paper_arm) and its modal model (ModalModel, eqs. (2)-(3)), with keyword arguments.
-#include <sstream>
-
 #include "bindings.hpp"
 
 namespace flexarm::python {
@@ -9,12 +7,11 @@ namespace {
 using Model = ModalModel<double>;
 
 std::string describe(const ArmParameters<double>& arm) {
-  std::ostringstream text;
-  text.precision(17);
-  text << "ArmParameters(length=" << arm.length() << ", linear_density=" << arm.linear_density()
-       << ", flexural_rigidity=" << arm.flexural_rigidity() << ", hub_inertia=" << arm.hub_inertia()
-       << ", payload_mass=" << arm.payload_mass() << ", payload_inertia=" << arm.payload_inertia() << ")";
-  return text.str();
+  using detail::format_value;
+  return "ArmParameters(length=" + format_value(arm.length()) + ", linear_density=" +
+         format_value(arm.linear_density()) + ", flexural_rigidity=" + format_value(arm.flexural_rigidity()) +
+         ", hub_inertia=" + format_value(arm.hub_inertia()) + ", payload_mass=" + format_value(arm.payload_mass()) +
+         ", payload_inertia=" + format_value(arm.payload_inertia()) + ")";
 }
 
 ArmParameters<double> make_arm(double length, double linear_density, double flexural_rigidity, double hub_inertia,

@@ -101,14 +101,6 @@ py::dict sample_of(const Plan<double>& plan, const py::object& t) {
   return result;
 }
 
-RestToRest<double> move_of(double initial_angle, double final_angle, double duration) {
-  RestToRest<double> move;
-  move.initial_angle = initial_angle;
-  move.final_angle = final_angle;
-  move.duration = duration;
-  return move;
-}
-
 const char* kSampleDoc =
     "sample(t) -> dict\n\n"
     "Every quantity of the plan at time(s) t [s], keyed as the CSV columns of `flexarm plan`: t, tau, y, theta,\n"
@@ -118,6 +110,14 @@ const char* kSampleDoc =
     "Outside [0, T] the plan holds its boundary state with zero torque; y_tip is NaN without tip gains.";
 
 }  // namespace
+
+RestToRest<double> rest_to_rest(double initial_angle, double final_angle, double duration) {
+  RestToRest<double> move;
+  move.initial_angle = initial_angle;
+  move.final_angle = final_angle;
+  move.duration = duration;
+  return move;
+}
 
 void bind_plan(py::module_& module) {
   module.attr("MAX_COEFFICIENTS") = kMaxCoefficients;
@@ -186,7 +186,7 @@ void bind_plan(py::module_& module) {
         ProfileOptions options;
         options.degree = degree;
         options.robust_order = robust_order;
-        return plan_rest_to_rest(model, move_of(initial_angle, final_angle, duration), options);
+        return plan_rest_to_rest(model, rest_to_rest(initial_angle, final_angle, duration), options);
       },
       py::arg("model"), py::arg("final_angle"), py::arg("duration"), py::arg("initial_angle") = 0.0,
       py::arg("degree") = 0, py::arg("robust_order") = 1,
@@ -219,7 +219,7 @@ void bind_plan(py::module_& module) {
         options.coast = coast;
         options.smoothness = smoothness;
         options.robust_order = robust_order;
-        return plan_bang_coast_bang(model, move_of(initial_angle, final_angle, duration), options);
+        return plan_bang_coast_bang(model, rest_to_rest(initial_angle, final_angle, duration), options);
       },
       py::arg("model"), py::arg("final_angle"), py::arg("duration"), py::arg("initial_angle") = 0.0,
       py::arg("transition") = 0.1, py::arg("coast") = 0.0, py::arg("smoothness") = 0, py::arg("robust_order") = 1,

@@ -13,6 +13,8 @@ find_package(nlohmann_json 3.2 REQUIRED)
 add_library(flexarm_cli_lib STATIC
   parameters.cpp arm_model.cpp instantiations.cpp table.cpp output.cpp gnuplot.cpp report.cpp plan_sampling.cpp
   commands.cpp modes.cpp plan.cpp simulate.cpp figures.cpp run_cli.cpp)
+# Position independent: the Python module (python/) links its parameter-file reader.
+set_target_properties(flexarm_cli_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(flexarm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flexarm_cli_lib
   PUBLIC flexarm::flexarm flexarm::simulation nlohmann_json::nlohmann_json
