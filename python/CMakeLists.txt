@@ -3,6 +3,12 @@
 # parts (simulation, optimisation, identification, the parameter-file reader of the CLI) are bound only when their
 # targets exist; the module imports without them. See docs/python.md.
 
+# An instrumented module cannot load into an uninstrumented interpreter (the sanitizer runtime must come first).
+if(CMAKE_BUILD_TYPE MATCHES "^(Sanitize|Fuzz)$")
+  message(STATUS "flexarm: the Python module is not built in the ${CMAKE_BUILD_TYPE} build")
+  return()
+endif()
+
 # The system interpreter carries Debian's NumPy and pytest; a `python3` earlier on PATH may lack them.
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter the module is built for")
@@ -72,8 +78,15 @@ endforeach()
 add_custom_target(flexarm_python_package ALL DEPENDS ${package_outputs})
 add_dependencies(_flexarm flexarm_python_package)
 
-# Installed into the interpreter's site-packages (platform-specific part), or where FLEXARM_PYTHON_INSTALL_DIR says.
-set(FLEXARM_PYTHON_INSTALL_DIR "${Python3_SITEARCH}" CACHE PATH "Where `cmake --install` puts the flexarm package")
+# Installed into the interpreter's site-packages (its platform-specific part, Python3_SITEARCH) taken relative to the
+# interpreter's prefix, so that the install prefix applies: `cmake --install <build> --prefix /usr` for Debian's
+# /usr/bin/python3, while an install into a scratch prefix (tests/install) stays there. An absolute
+# FLEXARM_PYTHON_INSTALL_DIR is used as it is.
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sys; print(sys.base_exec_prefix)"
+                OUTPUT_VARIABLE python_prefix OUTPUT_STRIP_TRAILING_WHITESPACE)
+file(RELATIVE_PATH site_packages "${python_prefix}" "${Python3_SITEARCH}")
+set(FLEXARM_PYTHON_INSTALL_DIR "${site_packages}" CACHE PATH
+    "Where `cmake --install` puts the flexarm package (relative: under the install prefix)")
 install(TARGETS _flexarm LIBRARY DESTINATION ${FLEXARM_PYTHON_INSTALL_DIR}/flexarm)
 install(FILES ${package_outputs} DESTINATION ${FLEXARM_PYTHON_INSTALL_DIR}/flexarm)
 

@@ -13,7 +13,8 @@ namespace {
 using namespace flexarm::identification;
 
 template <class Enum>
-Enum choice(const std::string& field, const std::string& name, std::initializer_list<std::pair<const char*, Enum>> options) {
+Enum choice(const std::string& field, const std::string& name,
+            std::initializer_list<std::pair<const char*, Enum>> options) {
   std::string allowed;
   for (const auto& [key, value] : options) {
     if (name == key) return value;
@@ -113,12 +114,13 @@ void bind_identification(py::module_& module) {
 
   py::class_<Excitation>(module, "Excitation", "A periodic multisine torque, sampled and held (zero-order hold).")
       .def_property_readonly(
-          "torque", [](const Excitation& e) { return to_array(e.torque); }, "tau_k [N m], held on [k/rate, (k+1)/rate).")
+          "torque", [](const Excitation& e) { return to_array(e.torque); },
+          "tau_k [N m], held on [k/rate, (k+1)/rate).")
       .def_property_readonly(
           "times", [](const Excitation& e) { return to_array(e.times()); }, "t_k = k / rate [s].")
       .def_readonly("sample_rate", &Excitation::sample_rate, "[Hz]")
-      .def_readonly("period_samples", &Excitation::period_samples)
-      .def_readonly("periods", &Excitation::periods)
+      .def_readonly("period_samples", &Excitation::period_samples, "Samples per period.")
+      .def_readonly("periods", &Excitation::periods, "Whole periods.")
       .def_readonly("first_line", &Excitation::first_line, "The first excited DFT line per period.")
       .def_readonly("last_line", &Excitation::last_line, "The last excited DFT line per period.")
       .def_readonly("crest_factor", &Excitation::crest_factor, "max |tau| / rms(tau).")
@@ -141,25 +143,29 @@ void bind_identification(py::module_& module) {
 
   py::class_<IdentifiedModel>(module, "IdentifiedModel", "The modal model fitted to an experiment, with uncertainties.")
       .def_readonly("model", &IdentifiedModel::model, "The lowest N modes as a ModalModel.")
-      .def_readonly("total_inertia_sigma", &IdentifiedModel::total_inertia_sigma)
-      .def_property_readonly("frequency_sigma", [](const IdentifiedModel& m) { return to_array(m.frequency_sigma); })
-      .def_property_readonly("input_gain_sigma", [](const IdentifiedModel& m) { return to_array(m.input_gain_sigma); })
-      .def_property_readonly("damping_sigma", [](const IdentifiedModel& m) { return to_array(m.damping_sigma); })
-      .def_property_readonly("tip_gain_sigma", [](const IdentifiedModel& m) { return to_array(m.tip_gain_sigma); })
+      .def_readonly("total_inertia_sigma", &IdentifiedModel::total_inertia_sigma, "[kg m^2]")
+      .def_property_readonly("frequency_sigma", [](const IdentifiedModel& m) { return to_array(m.frequency_sigma); },
+                             "[rad/s], of the N modes.")
+      .def_property_readonly("input_gain_sigma", [](const IdentifiedModel& m) { return to_array(m.input_gain_sigma); },
+                             "Of phi_i'(0), the N modes.")
+      .def_property_readonly("damping_sigma", [](const IdentifiedModel& m) { return to_array(m.damping_sigma); },
+                             "Of zeta_i, the N modes.")
+      .def_property_readonly("tip_gain_sigma", [](const IdentifiedModel& m) { return to_array(m.tip_gain_sigma); },
+                             "Of phi_i(l)/l, the N modes.")
       .def_property_readonly(
           "fitted", [](const IdentifiedModel& m) { return fitted_of(m.fitted); },
           "Every fitted mode (dicts), by frequency; the first N are the model's.")
       .def_readonly("residual_compliance", &IdentifiedModel::residual_compliance, "[rad/(N m)]")
-      .def_readonly("residual_compliance_sigma", &IdentifiedModel::residual_compliance_sigma)
+      .def_readonly("residual_compliance_sigma", &IdentifiedModel::residual_compliance_sigma, "[rad/(N m)]")
       .def_readonly("weighted_residual", &IdentifiedModel::weighted_residual, "chi^2 per degree of freedom.")
-      .def_readonly("degrees_of_freedom", &IdentifiedModel::degrees_of_freedom)
-      .def_readonly("periodic", &IdentifiedModel::periodic)
-      .def_readonly("averages", &IdentifiedModel::averages)
-      .def_readonly("resolution_hz", &IdentifiedModel::resolution_hz)
+      .def_readonly("degrees_of_freedom", &IdentifiedModel::degrees_of_freedom, "Of the weighted residual.")
+      .def_readonly("periodic", &IdentifiedModel::periodic, "The averaged-period estimate (else Welch).")
+      .def_readonly("averages", &IdentifiedModel::averages, "Periods (or segments) averaged.")
+      .def_readonly("resolution_hz", &IdentifiedModel::resolution_hz, "[Hz]")
       .def_property_readonly(
           "response", [](const IdentifiedModel& m) { return response_of(m.response); },
           "The measured theta_c / tau: dict of frequency_hz, value (complex) and sigma arrays.")
-      .def_readonly("warnings", &IdentifiedModel::warnings)
+      .def_readonly("warnings", &IdentifiedModel::warnings, "Poorly excited or close modes, a poor fit.")
       .def(
           "to_parameter_yaml",
           [](const IdentifiedModel& m, const std::string& source) { return to_parameter_yaml(m, source); },

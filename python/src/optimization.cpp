@@ -55,11 +55,11 @@ void bind_optimization(py::module_& module) {
            "ProfileFamily(intervals=64, degree=0, grid=12, refinements=6, grading=0.0)\n\n"
            "Knot intervals, spline degree (0: 2 n_e + 4), torque constraint points per interval, rounds of\n"
            "refinement at the peaks the grid missed, and knot grading a in [0, 1).")
-      .def_readonly("intervals", &ProfileFamily::intervals)
-      .def_readonly("degree", &ProfileFamily::degree)
-      .def_readonly("grid", &ProfileFamily::grid)
-      .def_readonly("refinements", &ProfileFamily::refinements)
-      .def_readonly("grading", &ProfileFamily::grading);
+      .def_readonly("intervals", &ProfileFamily::intervals, "Knot intervals.")
+      .def_readonly("degree", &ProfileFamily::degree, "Spline degree (0: 2 n_e + 4).")
+      .def_readonly("grid", &ProfileFamily::grid, "Torque constraint points per interval.")
+      .def_readonly("refinements", &ProfileFamily::refinements, "Rounds of refinement.")
+      .def_readonly("grading", &ProfileFamily::grading, "Knot grading a in [0, 1).");
 
   py::class_<RobustnessBand>(module, "RobustnessBand",
                              "Frequency-robustness constraints: the residual amplitude of each mode i after T at most "
@@ -68,10 +68,11 @@ void bind_optimization(py::module_& module) {
            py::arg("polygon") = 12,
            "RobustnessBand(tolerance, band=0.15, samples=9, polygon=12)\n\n"
            "tolerance: one per mode, in the units of delta_i (see unshaped_bang_bang_tolerance()).")
-      .def_property_readonly("tolerance", [](const RobustnessBand& band) { return to_array(band.tolerance); })
-      .def_readonly("band", &RobustnessBand::band)
-      .def_readonly("samples", &RobustnessBand::samples)
-      .def_readonly("polygon", &RobustnessBand::polygon);
+      .def_property_readonly(
+          "tolerance", [](const RobustnessBand& band) { return to_array(band.tolerance); }, "Per mode, in delta_i.")
+      .def_readonly("band", &RobustnessBand::band, "The relative half-width of each band.")
+      .def_readonly("samples", &RobustnessBand::samples, "Frequencies sampled per band.")
+      .def_readonly("polygon", &RobustnessBand::polygon, "Sides of the bounding polygon.");
 
   module.def(
       "unshaped_bang_bang_tolerance",
@@ -87,7 +88,7 @@ void bind_optimization(py::module_& module) {
       .def_readonly("peak", &MinimumPeakResult::peak, "plan.peak_torque [N m].")
       .def_readonly("lp_bound", &MinimumPeakResult::lp_bound, "The LP's peak on its refined grid [N m]: <= peak.")
       .def_readonly("rigid_floor", &MinimumPeakResult::rigid_floor, "4 J |theta_f - theta_i| / T^2 [N m].")
-      .def_readonly("lp_solves", &MinimumPeakResult::lp_solves)
+      .def_readonly("lp_solves", &MinimumPeakResult::lp_solves, "LPs solved.")
       .def_readonly("grid_points", &MinimumPeakResult::grid_points, "Torque constraint points in the last LP.");
 
   py::class_<MinimumTimeResult>(module, "MinimumTimeResult", "The shortest move under the limits, as a Plan.")
@@ -98,7 +99,7 @@ void bind_optimization(py::module_& module) {
       .def_readonly("shortest_infeasible", &MinimumTimeResult::shortest_infeasible,
                     "The bracket's lower end [s]: duration is within relative_tolerance of it.")
       .def_readonly("rigid_time", &MinimumTimeResult::rigid_time, "2 sqrt(J |theta_f - theta_i| / tau_max) [s].")
-      .def_readonly("lp_solves", &MinimumTimeResult::lp_solves);
+      .def_readonly("lp_solves", &MinimumTimeResult::lp_solves, "LPs solved.");
 
   module.def(
       "minimum_peak_plan",

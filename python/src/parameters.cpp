@@ -26,7 +26,8 @@ void bind_parameters(py::module_& module) {
       [](const std::string& path) {
         const cli::ArmInput input = cli::read_parameter_file(path);
         const std::optional<ArmParameters<double>> arm = cli::physical_arm(input);
-        if (!arm) throw cli::Failure(path + ": describes an identified modal model, not an arm: read it with load_model()");
+        if (!arm)
+          throw cli::Failure(path + ": describes an identified modal model, not an arm: read it with load_model()");
         return *arm;
       },
       py::arg("path"),

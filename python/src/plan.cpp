@@ -78,9 +78,18 @@ py::dict sample_of(const Plan<double>& plan, const py::object& t) {
     PlanSample<double> sample = plan.make_sample();
     for (std::size_t j = 0; j < count; ++j) {
       plan.evaluate(in[j], sample);
-      const double values[] = {in[j],          column[1][j],          sample.torque_rate,   sample.output,
-                               sample.output_rate, sample.angle,       sample.angle_rate,    sample.angle_acceleration,
-                               sample.clamped_angle, sample.clamped_angle_rate, sample.tip_angle, sample.tip_angle_rate};
+      const double values[] = {in[j],
+                               column[1][j],
+                               sample.torque_rate,
+                               sample.output,
+                               sample.output_rate,
+                               sample.angle,
+                               sample.angle_rate,
+                               sample.angle_acceleration,
+                               sample.clamped_angle,
+                               sample.clamped_angle_rate,
+                               sample.tip_angle,
+                               sample.tip_angle_rate};
       for (std::size_t k = 0; k < kScalarKeys; ++k) column[k][j] = values[k];
       const auto row = static_cast<std::size_t>(n) * j;
       for (int i = 0; i < n; ++i) {
