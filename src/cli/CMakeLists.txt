@@ -18,6 +18,8 @@ add_library(flexarm_cli_lib STATIC
   parameters.cpp arm_model.cpp instantiations.cpp table.cpp output.cpp gnuplot.cpp report.cpp plan_sampling.cpp
   commands.cpp modes.cpp plan.cpp simulate.cpp figures.cpp run_cli.cpp
   csv_input.cpp identification_flags.cpp excite.cpp identify.cpp identify_report.cpp)
+# Position independent: the Python module (python/) links its parameter-file reader.
+set_target_properties(flexarm_cli_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(flexarm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flexarm_cli_lib
   PUBLIC flexarm::flexarm flexarm::simulation flexarm::identification nlohmann_json::nlohmann_json
