@@ -19,9 +19,12 @@
 #include <string>
 #include <vector>
 
+#include "flexarm/arm_state.hpp"
+#include "flexarm/end_check.hpp"
 #include "flexarm/error.hpp"
 #include "flexarm/modal_model.hpp"
-#include "flexarm/planner.hpp"
+#include "flexarm/plan.hpp"
+#include "flexarm/profile.hpp"
 #include "flexarm/rest_profile.hpp"
 
 namespace flexarm {

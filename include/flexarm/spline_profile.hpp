@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "flexarm/error.hpp"
-#include "flexarm/planner.hpp"
+#include "flexarm/profile.hpp"
 
 namespace flexarm {
 

@@ -10,8 +10,13 @@
 #include <algorithm>
 #include <boost/math/quadrature/gauss.hpp>
 #include <boost/math/special_functions/chebyshev.hpp>
+#include <boost/math/special_functions/fpclassify.hpp>
 #include <cmath>
 #include <limits>
+#include <vector>
+
+#include "flexarm/arm_state.hpp"
+#include "flexarm/modal_model.hpp"
 
 namespace flexarm::detail {
 
@@ -191,6 +196,45 @@ void rigid_step(const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& c, const Scalar&
   const Scalar half = width / 2;
   angle += angle_rate * width + half * half * lever / inertia;
   angle_rate += half * impulse / inertia;
+}
+
+/// The state at the last breakpoint of the modal model driven from `initial` by a torque given as one Chebyshev
+/// series a piece (`torque`: degree + 1 coefficients per piece, in the piece's own u), piece p spanning
+/// breakpoints[p]..breakpoints[p + 1] of a move of length `duration`. `accuracy` and `error` as in
+/// Plan::response_to_torque().
+template <class Scalar, int Modes>
+ArmState<Scalar, Modes> piecewise_response(const ModalModel<Scalar, Modes>& model,
+                                           const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& torque,
+                                           const std::vector<Scalar>& breakpoints, int degree,
+                                           const Scalar& duration, const ArmState<Scalar, Modes>& initial,
+                                           const Scalar& accuracy, Scalar* error) {
+  using std::abs;
+  const int n = model.modes();
+  ArmState<Scalar, Modes> state = initial;
+  const Eigen::Index width = degree + 1;
+  const auto pieces = static_cast<int>(breakpoints.size()) - 1;
+  Scalar rounding_sum(0);
+  for (int piece = 0; piece < pieces; ++piece) {
+    const Eigen::Matrix<Scalar, Eigen::Dynamic, 1> c = torque.segment(piece * width, width);
+    const auto left = static_cast<std::size_t>(piece);
+    const Scalar length = breakpoints[left + 1] - breakpoints[left];
+    rigid_step(c, model.total_inertia(), length, state.angle, state.angle_rate);
+    Scalar worst(0);
+    for (int i = 0; i < n; ++i) {
+      const Scalar omega = model.frequencies()(i), gain = model.input_gains()(i);
+      Scalar unvouched;
+      const auto next = oscillator_step<Scalar>(c, omega, model.damping()(i), gain,
+                                                {state.deflection(i), state.deflection_rate(i)}, length, accuracy,
+                                                unvouched);
+      state.deflection(i) = next.deflection;
+      state.deflection_rate(i) = next.rate;
+      if (unvouched > 0)
+        worst = std::max(worst, Scalar(abs(gain) * unvouched * std::max(Scalar(1), Scalar(omega * duration))));
+    }
+    rounding_sum += worst;  // a piece's rounding is carried, not damped, by the pieces after it
+  }
+  if (error) *error = rounding_sum;
+  return state;
 }
 
 }  // namespace flexarm::detail

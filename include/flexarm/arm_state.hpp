@@ -1,0 +1,60 @@
+/// @file
+/// The arm's state (theta, theta', delta, delta') of eqs. (2)-(3), and what a plan reports at one instant: every
+/// quantity (PlanSample), or the three the joint PD law of eq. (15) reads (ControlReference).
+#pragma once
+
+#include <Eigen/Core>
+
+namespace flexarm {
+
+/// A state of the arm: (theta, theta', delta, delta').
+template <class Scalar = double, int Modes = Eigen::Dynamic>
+struct ArmState {
+  using Vector = Eigen::Matrix<Scalar, Modes, 1>;
+  Scalar angle{0};
+  Scalar angle_rate{0};
+  Vector deflection;
+  Vector deflection_rate;
+
+  static ArmState rest(const Scalar& angle, int modes) {
+    ArmState state;
+    state.angle = angle;
+    state.deflection = Vector::Zero(modes);
+    state.deflection_rate = Vector::Zero(modes);
+    return state;
+  }
+};
+
+/// Everything the plan says at one instant (SI units, angles in rad).
+template <class Scalar = double, int Modes = Eigen::Dynamic>
+struct PlanSample {
+  using Vector = Eigen::Matrix<Scalar, Modes, 1>;
+  Scalar time{0};
+  Scalar torque{0};              ///< tau_d
+  Scalar torque_rate{0};         ///< d tau_d / dt
+  Scalar output{0};              ///< y_d, the design output
+  Scalar output_rate{0};         ///< y_d'
+  Scalar angle{0};               ///< theta, the pinned angle
+  Scalar angle_rate{0};          ///< theta'
+  Scalar angle_acceleration{0};  ///< theta'' (= tau_d / J, eq. (2))
+  Scalar clamped_angle{0};       ///< theta_c, eq. (4)
+  Scalar clamped_angle_rate{0};  ///< theta_c'
+  Scalar tip_angle{0};           ///< y_t, eq. (5) (NaN when the model has no tip gains)
+  Scalar tip_angle_rate{0};      ///< y_t'
+  Vector deflection;               ///< delta
+  Vector deflection_rate;          ///< delta'
+  Vector deflection_acceleration;  ///< delta''
+};
+
+/// What the joint PD law with feedforward (eq. (15)) reads from the plan at each control period.
+template <class Scalar = double>
+struct ControlReference {
+  Scalar torque{0};              ///< tau_d
+  Scalar clamped_angle{0};       ///< theta_c,d
+  Scalar clamped_angle_rate{0};  ///< theta_c,d'
+};
+
+/// What Plan::evaluate() found; outside [0, T] the sample is the boundary state with zero torque.
+enum class EvalStatus { ok, before_start, after_end, not_finite_time };
+
+}  // namespace flexarm

@@ -1,0 +1,387 @@
+/// @file
+/// The plan of Sect. III and its real-time evaluator: every quantity of the move tabulated from a design-output
+/// profile (profile.hpp), then evaluated at any time t.
+///
+/// The torque and every state follow from the design-output profile y_d by the closed-form inversion in
+/// operator form, eq. (13) and its extensions (D = d/dt, f_i as in operator_polynomial.hpp):
+///   tau_d   = J D^2 prod_i f_i(D)^m y_d,            theta = prod_i f_i(D)^m y_d,
+///   delta_i = phi_i'(0) J / omega_i^2 D^2 prod_i f_i(D)^m / f_i(D) y_d,
+/// with m = 1 the paper's plan (damped factors give the third remark, eq. (14)) and m > 1 the robust plans.
+/// No Vandermonde system and no inverse of Q (eqs. (7), (10)-(12)) is formed.
+///
+/// Planning (which allocates and may throw) samples every quantity exactly at Chebyshev-Lobatto points and
+/// stores Chebyshev coefficients; evaluating a plan at a time t is then allocation-free, noexcept and costs
+/// O(degree) per quantity.
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <boost/math/special_functions/chebyshev.hpp>
+#include <boost/math/special_functions/fpclassify.hpp>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "flexarm/arm_state.hpp"
+#include "flexarm/chebyshev.hpp"
+#include "flexarm/design_output.hpp"
+#include "flexarm/end_check.hpp"
+#include "flexarm/error.hpp"
+#include "flexarm/modal_model.hpp"
+#include "flexarm/operator_polynomial.hpp"
+#include "flexarm/profile.hpp"
+#include "flexarm/torque_response.hpp"
+
+namespace flexarm {
+
+template <class Scalar = double, int Modes = Eigen::Dynamic>
+class Plan {
+ public:
+  using Vector = Eigen::Matrix<Scalar, Modes, 1>;
+  using Sample = PlanSample<Scalar, Modes>;
+  using State = ArmState<Scalar, Modes>;
+  /// Rows of the coefficient table, grouped by their parity about T/2 on symmetric plans: first the odd ones
+  /// (tau, y, theta, theta'', delta, delta''), then the even ones (tau', y', theta', delta'); see the row_* helpers.
+  static constexpr int kQuantities = Modes == Eigen::Dynamic ? Eigen::Dynamic : 7 + 3 * Modes;
+  static constexpr int kMaxQuantities = Modes == Eigen::Dynamic ? 7 + 3 * kMaxDynamicModes : 7 + 3 * Modes;
+  static constexpr int kOddRows = Modes == Eigen::Dynamic ? Eigen::Dynamic : 4 + 2 * Modes;
+  static constexpr int kEvenRows = Modes == Eigen::Dynamic ? Eigen::Dynamic : 3 + Modes;
+  static constexpr int kMaxOddRows = Modes == Eigen::Dynamic ? 4 + 2 * kMaxDynamicModes : 4 + 2 * Modes;
+  static constexpr int kMaxEvenRows = Modes == Eigen::Dynamic ? 3 + kMaxDynamicModes : 3 + Modes;
+  using CoefficientTable = Eigen::Matrix<Scalar, kQuantities, Eigen::Dynamic>;
+
+  /// The plan of any design-output profile from `initial` to `final_state`; every planner builds its plan here.
+  /// The profile must be smooth enough for the inversion: C^(2 m n_e + 2) across its breakpoints.
+  /// Invariant: a Plan exists only if its tabulated states start and end as asked and its torque, integrated
+  /// exactly from `initial`, ends at `final_state`, each within 1e-6 of the move (detail::check_end_states).
+  /// @throws NumericalLimit when the plan overflows the scalar type or misses either state.
+  Plan(const ModalModel<Scalar, Modes>& model, const Scalar& duration, const ProfileShape<Scalar>& profile,
+       int robust_order, const State& initial, const State& final_state)
+      : model_(model), duration_(duration), degree_(profile.degree), robust_order_(robust_order),
+        design_(design_output(model)) {
+    tabulate(profile);
+    initial_ = boundary_state(Scalar(-1));
+    final_ = boundary_state(Scalar(1));
+    detail::check_end_states(model_, *this, initial, final_state);
+    // max |tau_d|: the piece ends and the zeros of tau_d'.
+    peak_torque_ = detail::max_abs_chebyshev<Scalar>(
+        torque_coefficients_, coefficients_.row(row_torque_rate(model_.modes())).transpose(), degree_, pieces());
+  }
+
+  const ModalModel<Scalar, Modes>& model() const noexcept { return model_; }
+  Scalar duration() const noexcept { return duration_; }
+  /// The polynomial degree of the profile (of each piece).
+  int degree() const noexcept { return degree_; }
+  /// How many polynomial pieces the profile has (1 for the paper's polynomial).
+  int pieces() const noexcept { return static_cast<int>(breakpoints_.size()) - 1; }
+  /// The piece boundaries in time, 0 = t_0 < ... < t_pieces = T.
+  const std::vector<Scalar>& breakpoints() const noexcept { return breakpoints_; }
+  int robust_order() const noexcept { return robust_order_; }
+  /// The design output of eq. (6) / (14); y_d = theta + c^T delta (+ gamma theta' + d^T delta') holds for m = 1.
+  const DesignOutput<Scalar, Modes>& design() const noexcept { return design_; }
+  /// c_i of eq. (8).
+  const Vector& output_coefficients() const noexcept { return design_.deflection_weights; }
+  const State& initial_state() const noexcept { return initial_; }
+  const State& final_state() const noexcept { return final_; }
+  /// The state at T of the modal model driven from `initial` by this plan's torque alone: eqs. (2)-(3) integrated
+  /// exactly piece by piece (torque_response.hpp), independently of the tabulated states. `accuracy` (in each
+  /// delta_i's units; 0: as accurate as double allows) lets the cheaper method do where it is enough; `error`, if
+  /// given, gets the rounding that neither method could keep to its own accuracy (a mode whose phase over a piece
+  /// is beyond the quadrature and whose particular solution is ill-conditioned; usually 0), in joint-angle units.
+  /// Allocates.
+  State response_to_torque(const State& initial, const Scalar& accuracy = Scalar(0),
+                           Scalar* error = nullptr) const {
+    detail::validate_state(initial, model_.modes(), "initial");
+    return detail::piecewise_response(model_, torque_coefficients_, breakpoints_, degree_, duration_, initial, accuracy,
+                                      error);
+  }
+
+  /// max |tau_d| over [0, T].
+  Scalar peak_torque() const noexcept { return peak_torque_; }
+  /// The Chebyshev coefficients of every quantity (rows as kQuantities); piece p takes columns
+  /// p (degree + 1) .. p (degree + 1) + degree, in its local u = 2 (t - t_p) / (t_(p+1) - t_p) - 1.
+  const CoefficientTable& coefficients() const noexcept { return coefficients_; }
+
+  /// tau_d(t): one Clenshaw recurrence, zero outside [0, T] and for a non-finite t.
+  Scalar torque(const Scalar& t) const noexcept {
+    if (!(t >= 0 && t <= duration_)) return Scalar(0);
+    const int piece = piece_at(t);
+    const Eigen::Index width = degree_ + 1;
+    return boost::math::chebyshev_clenshaw_recurrence(torque_coefficients_.data() + piece * width,
+                                                      static_cast<std::size_t>(width), local_u(piece, t));
+  }
+
+  /// tau_d, theta_c,d and theta_c,d' at time t: the three rows eq. (15) needs, tabulated on their own so that a
+  /// control period pays for three polynomials only. Outside [0, T]: the boundary values with zero torque.
+  ControlReference<Scalar> control_reference(const Scalar& t) const noexcept {
+    int piece = 0;
+    Scalar u(-1);
+    if (t > duration_) {
+      piece = pieces() - 1;
+      u = Scalar(1);
+    } else if (t >= 0) {
+      piece = piece_at(t);
+      u = local_u(piece, t);
+    }
+    // Clenshaw's recurrence on the three rows at once: three independent chains, no basis vector.
+    const Eigen::Index count = degree_ + 1;
+    const auto table = control_coefficients_.middleCols(piece * count, count);
+    Eigen::Matrix<Scalar, 3, 1> next = Eigen::Matrix<Scalar, 3, 1>::Zero(), after = next;
+    for (Eigen::Index k = count - 1; k >= 1; --k) {
+      const Eigen::Matrix<Scalar, 3, 1> current = table.col(k) + 2 * u * next - after;
+      after = next;
+      next = current;
+    }
+    const Eigen::Matrix<Scalar, 3, 1> values = table.col(0) / 2 + u * next - after;
+    const bool inside = t >= 0 && t <= duration_;
+    return {inside ? values(0) : Scalar(0), values(1), values(2)};
+  }
+
+  /// A sample with its vectors sized for this plan (allocates once; reuse it in the control loop).
+  Sample make_sample() const {
+    Sample sample;
+    const int n = model_.modes();
+    sample.deflection = Vector::Zero(n);
+    sample.deflection_rate = Vector::Zero(n);
+    sample.deflection_acceleration = Vector::Zero(n);
+    return sample;
+  }
+
+  /// Every quantity at time t, into `out` (which must come from make_sample()). No allocation, no exception.
+  EvalStatus evaluate(const Scalar& t, Sample& out) const noexcept {
+    EvalStatus status = EvalStatus::ok;
+    int piece = 0;
+    Scalar u(-1);
+    if (!boost::math::isfinite(t)) {
+      status = EvalStatus::not_finite_time;
+    } else if (t < 0) {
+      status = EvalStatus::before_start;
+    } else if (t > duration_) {
+      status = EvalStatus::after_end;
+      piece = pieces() - 1;
+      u = Scalar(1);
+    } else {
+      piece = piece_at(t);
+      u = local_u(piece, t);
+    }
+    const int n = model_.modes();
+    Eigen::Matrix<Scalar, kQuantities, 1, 0, kMaxQuantities, 1> values(coefficients_.rows());
+    if (parity_split_) {
+      // Odd rows take T_1, T_3, ... (plus their constant), even rows T_0/2, T_2, ...: half the products.
+      const Eigen::Index odd_count = odd_table_.cols(), even_count = even_table_.cols();
+      Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, kMaxCoefficients / 2 + 1, 1> odd_basis(odd_count),
+          even_basis(even_count);
+      // T_(2j+1) = 2u T_(2j) - T_(2j-1) and T_(2j+2) = 2u T_(2j+1) - T_(2j), two steps at a time.
+      const Scalar two_u = 2 * u;
+      Scalar even_term(1), odd_term = u;
+      even_basis(0) = Scalar(1) / 2;
+      for (Eigen::Index j = 0; j < odd_count; ++j) {
+        odd_basis(j) = odd_term;
+        even_term = two_u * odd_term - even_term;
+        if (j + 1 < even_count) even_basis(j + 1) = even_term;
+        odd_term = two_u * even_term - odd_term;
+      }
+      Eigen::Matrix<Scalar, kOddRows, 1, 0, kMaxOddRows, 1> odd_values = odd_constants_;
+      Eigen::Matrix<Scalar, kEvenRows, 1, 0, kMaxEvenRows, 1> even_values(even_table_.rows());
+      accumulate(odd_table_, odd_basis, odd_values);
+      even_values.setZero();
+      accumulate(even_table_, even_basis, even_values);
+      values.head(odd_table_.rows()) = odd_values;
+      values.tail(even_table_.rows()) = even_values;
+    } else {
+      const Eigen::Index count = degree_ + 1;
+      Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, kMaxCoefficients, 1> basis(count);
+      detail::chebyshev_basis(u, basis);
+      values.setZero();
+      accumulate(coefficients_.middleCols(piece * count, count), basis, values);
+    }
+
+    out.time = t;
+    out.torque = values(row_torque());
+    out.torque_rate = values(row_torque_rate(n));
+    out.output = values(row_output());
+    out.output_rate = values(row_output_rate(n));
+    out.angle = values(row_angle());
+    out.angle_rate = values(row_angle_rate(n));
+    out.angle_acceleration = values(row_angle_acceleration());
+    out.deflection = values.segment(row_deflection(0), n);
+    out.deflection_rate = values.segment(row_deflection_rate(n, 0), n);
+    out.deflection_acceleration = values.segment(row_deflection_acceleration(n, 0), n);
+    if (status != EvalStatus::ok) {
+      // Held at the boundary state: no torque, the modes in free motion (at rest for rest-to-rest plans).
+      out.torque = out.torque_rate = out.angle_acceleration = Scalar(0);
+      const auto& omega = model_.frequencies();
+      out.deflection_acceleration = -(2 * model_.damping().cwiseProduct(omega).cwiseProduct(out.deflection_rate) +
+                                      omega.cwiseProduct(omega).cwiseProduct(out.deflection));
+    }
+    out.clamped_angle = out.angle + model_.input_gains().dot(out.deflection);          // eq. (4)
+    out.clamped_angle_rate = out.angle_rate + model_.input_gains().dot(out.deflection_rate);
+    if (model_.has_tip_gains()) {
+      out.tip_angle = out.angle + model_.tip_gains().dot(out.deflection);              // eq. (5)
+      out.tip_angle_rate = out.angle_rate + model_.tip_gains().dot(out.deflection_rate);
+    } else {
+      out.tip_angle = out.tip_angle_rate = std::numeric_limits<Scalar>::quiet_NaN();
+    }
+    return status;
+  }
+
+ private:
+  /// Samples every quantity at each piece's Lobatto nodes through the operator form, then converts to Chebyshev form.
+  void tabulate(const ProfileShape<Scalar>& profile) {
+    const int n = model_.modes();
+    const int m = robust_order_;
+    const Scalar T = duration_;
+    const Scalar J = model_.total_inertia();
+    const OperatorCoefficients<Scalar> full = mode_operator(model_, T, m);
+    std::vector<OperatorCoefficients<Scalar>> without(static_cast<std::size_t>(n));
+    Eigen::Matrix<Scalar, Eigen::Dynamic, 1> deflection_scale(n);
+    for (int i = 0; i < n; ++i) {
+      without[static_cast<std::size_t>(i)] = mode_operator(model_, T, m, i);
+      const Scalar lambda = model_.frequencies()(i) * T;
+      deflection_scale(i) = model_.input_gains()(i) * J / (lambda * lambda);
+    }
+    const Eigen::Index order = full.size() - 1;  // 2 m n_e
+    Eigen::Matrix<Scalar, Eigen::Dynamic, 1> derivatives(order + 4);
+    // sum_k a_k y^(k + shift), the operator applied to the profile, shifted by extra derivatives.
+    auto apply = [&derivatives](const OperatorCoefficients<Scalar>& a, Eigen::Index shift) {
+      Scalar sum(0);
+      for (Eigen::Index k = a.size() - 1; k >= 0; --k) sum += a(k) * derivatives(k + shift);
+      return sum;
+    };
+
+    const int nodes = degree_;
+    const int piece_count = static_cast<int>(profile.breakpoints.size()) - 1;
+    breakpoints_.clear();
+    for (const Scalar& x : profile.breakpoints) breakpoints_.push_back(x * T);
+    breakpoints_.back() = T;
+    coefficients_.resize(7 + 3 * n, piece_count * (nodes + 1));
+    Eigen::Matrix<Scalar, kQuantities, Eigen::Dynamic> values(7 + 3 * n, nodes + 1);
+    for (int piece = 0; piece < piece_count; ++piece) {
+      const Scalar left = profile.breakpoints[static_cast<std::size_t>(piece)];
+      const Scalar width = profile.breakpoints[static_cast<std::size_t>(piece) + 1] - left;
+      for (int j = 0; j <= nodes; ++j) {
+        profile.derivatives(piece, left + width * detail::lobatto_node<Scalar>(j, nodes), derivatives);
+        auto column = values.col(j);
+        column(row_torque()) = J / (T * T) * apply(full, 2);
+        column(row_torque_rate(n)) = J / (T * T * T) * apply(full, 3);
+        column(row_output()) = derivatives(0);
+        column(row_output_rate(n)) = derivatives(1) / T;
+        column(row_angle()) = apply(full, 0);
+        column(row_angle_rate(n)) = apply(full, 1) / T;
+        column(row_angle_acceleration()) = apply(full, 2) / (T * T);
+        for (int i = 0; i < n; ++i) {
+          const auto& a = without[static_cast<std::size_t>(i)];
+          column(row_deflection(i)) = deflection_scale(i) * apply(a, 2);
+          column(row_deflection_rate(n, i)) = deflection_scale(i) * apply(a, 3) / T;
+          column(row_deflection_acceleration(n, i)) = deflection_scale(i) * apply(a, 4) / (T * T);
+        }
+      }
+      coefficients_.middleCols(piece * (nodes + 1), nodes + 1) =
+          detail::chebyshev_from_lobatto<Scalar, kQuantities>(values);
+    }
+    // A sample sums at most sum |c_k| per row (|T_k(u)| <= 1), Clenshaw's recurrence up to (degree + 1) times
+    // that: the bound must be finite too, or a sample could overflow although every coefficient is finite.
+    if (!coefficients_.allFinite() ||
+        !(coefficients_.cwiseAbs().rowwise().sum() * Scalar(2 * (degree_ + 1))).allFinite())
+      throw NumericalLimit("the plan overflows the scalar type (duration = " + detail::format_value(T) +
+                           " s, degree = " + std::to_string(degree_) +
+                           "): choose a longer duration, a lower degree or fewer modes");
+    parity_split_ = profile.symmetric && piece_count == 1 && !model_.is_damped();
+    if (parity_split_) split_by_parity(n);
+    torque_coefficients_ = coefficients_.row(row_torque()).transpose();
+    // theta_c = theta + sum phi_i'(0) delta_i (eq. (4)) is linear, so its coefficients are the same combination.
+    control_coefficients_.resize(3, coefficients_.cols());
+    control_coefficients_.row(0) = coefficients_.row(row_torque());
+    control_coefficients_.row(1) = coefficients_.row(row_angle());
+    control_coefficients_.row(2) = coefficients_.row(row_angle_rate(n));
+    for (int i = 0; i < n; ++i) {
+      control_coefficients_.row(1) += model_.input_gains()(i) * coefficients_.row(row_deflection(i));
+      control_coefficients_.row(2) += model_.input_gains()(i) * coefficients_.row(row_deflection_rate(n, i));
+    }
+  }
+
+  /// For a symmetric profile (y - mid odd about T/2) and even operators (undamped), the odd rows have only odd
+  /// Chebyshev terms besides their constant, and the even rows only even terms: the others vanish in exact
+  /// arithmetic and are set to zero here (they are rounding, ~1e-17 of the row), then packed apart.
+  void split_by_parity(int n) {
+    const Eigen::Index odd_rows = 4 + 2 * n, even_rows = 3 + n;
+    const Eigen::Index odd_terms = (degree_ + 1) / 2, even_terms = degree_ / 2 + 1;
+    odd_table_.resize(odd_rows, odd_terms);
+    even_table_.resize(even_rows, even_terms);
+    odd_constants_ = coefficients_.col(0).head(odd_rows) / 2;
+    for (Eigen::Index k = 0; k <= degree_; ++k) {
+      if (k % 2 == 1) {
+        odd_table_.col(k / 2) = coefficients_.col(k).head(odd_rows);
+        coefficients_.col(k).tail(even_rows).setZero();
+      } else {
+        even_table_.col(k / 2) = coefficients_.col(k).tail(even_rows);
+        if (k > 0) coefficients_.col(k).head(odd_rows).setZero();
+      }
+    }
+  }
+
+  // Row layout of the coefficient table (see kQuantities).
+  static constexpr int row_torque() noexcept { return 0; }
+  static constexpr int row_output() noexcept { return 1; }
+  static constexpr int row_angle() noexcept { return 2; }
+  static constexpr int row_angle_acceleration() noexcept { return 3; }
+  static constexpr int row_deflection(int i) noexcept { return 4 + i; }
+  static constexpr int row_deflection_acceleration(int n, int i) noexcept { return 4 + n + i; }
+  static constexpr int row_torque_rate(int n) noexcept { return 4 + 2 * n; }
+  static constexpr int row_output_rate(int n) noexcept { return 5 + 2 * n; }
+  static constexpr int row_angle_rate(int n) noexcept { return 6 + 2 * n; }
+  static constexpr int row_deflection_rate(int n, int i) noexcept { return 7 + 2 * n + i; }
+
+  /// values += table * basis. With a compile-time row count, column by column (the fixed-size axpy vectorises
+  /// fully); with a run-time one, Eigen's matrix-vector kernel is faster.
+  template <class Table, class Basis, class Values>
+  static void accumulate(const Table& table, const Basis& basis, Values& values) noexcept {
+    if constexpr (Modes == Eigen::Dynamic) {
+      values.noalias() += table * basis;
+    } else {
+      for (Eigen::Index k = 0; k < table.cols(); ++k) values.noalias() += basis(k) * table.col(k);
+    }
+  }
+
+  /// The piece holding t in [0, T] (the later one at a breakpoint).
+  int piece_at(const Scalar& t) const noexcept {
+    const auto begin = breakpoints_.begin() + 1, end = breakpoints_.end() - 1;
+    return static_cast<int>(std::upper_bound(begin, end, t) - begin);
+  }
+
+  Scalar local_u(int piece, const Scalar& t) const noexcept {
+    const Scalar left = breakpoints_[static_cast<std::size_t>(piece)];
+    const Scalar right = breakpoints_[static_cast<std::size_t>(piece) + 1];
+    return 2 * (t - left) / (right - left) - 1;
+  }
+
+  State boundary_state(const Scalar& u) const {
+    Sample sample = make_sample();
+    evaluate(u < 0 ? Scalar(0) : duration_, sample);
+    State state;
+    state.angle = sample.angle;
+    state.angle_rate = sample.angle_rate;
+    state.deflection = sample.deflection;
+    state.deflection_rate = sample.deflection_rate;
+    return state;
+  }
+
+  ModalModel<Scalar, Modes> model_;
+  Scalar duration_;
+  int degree_;
+  int robust_order_;
+  DesignOutput<Scalar, Modes> design_;
+  std::vector<Scalar> breakpoints_;
+  CoefficientTable coefficients_;
+  Eigen::Matrix<Scalar, Eigen::Dynamic, 1> torque_coefficients_;
+  Eigen::Matrix<Scalar, 3, Eigen::Dynamic> control_coefficients_;
+  bool parity_split_ = false;
+  Eigen::Matrix<Scalar, kOddRows, Eigen::Dynamic> odd_table_;
+  Eigen::Matrix<Scalar, kEvenRows, Eigen::Dynamic> even_table_;
+  Eigen::Matrix<Scalar, kOddRows, 1> odd_constants_;
+  State initial_;
+  State final_;
+  Scalar peak_torque_{0};
+};
+
+}  // namespace flexarm

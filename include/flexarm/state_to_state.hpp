@@ -1,0 +1,93 @@
+/// @file
+/// State-to-state transfers (Sect. III): both states mapped to boundary derivatives of the design output
+/// (eq. (10)), joined by the rest-to-rest polynomial plus a Hermite correction, and inverted by Plan (eq. (13)).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "flexarm/arm_state.hpp"
+#include "flexarm/design_output.hpp"
+#include "flexarm/end_check.hpp"
+#include "flexarm/hermite_profile.hpp"
+#include "flexarm/modal_model.hpp"
+#include "flexarm/plan.hpp"
+#include "flexarm/profile.hpp"
+#include "flexarm/rest_profile.hpp"
+
+namespace flexarm {
+
+namespace detail {
+
+/// d^k y / dx^k (x = t / T), k = 0..count-1, for a state: eq. (10) in the form y^(k) = C A^k x, where C is the
+/// design output row (eq. (6) or (14)) and A the state matrix of eqs. (2)-(3); maximum relative degree makes the
+/// torque drop out of the first 2 n_e + 2 of them.
+template <class Scalar, int Modes>
+Eigen::Matrix<Scalar, Eigen::Dynamic, 1> output_derivatives(const ModalModel<Scalar, Modes>& model,
+                                                            const DesignOutput<Scalar, Modes>& design,
+                                                            const ArmState<Scalar, Modes>& state,
+                                                            const Scalar& duration, int count) {
+  using Dynamic = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+  const auto& omega = model.frequencies();
+  const Dynamic stiffness = omega.cwiseProduct(omega);
+  const Dynamic friction = 2 * model.damping().cwiseProduct(omega);
+  Scalar row_angle(1), row_angle_rate = design.angle_rate_weight;
+  Dynamic row_deflection = design.deflection_weights, row_deflection_rate = design.deflection_rate_weights;
+  Dynamic result(count);
+  for (int k = 0; k < count; ++k) {
+    result(k) = row_angle * state.angle + row_angle_rate * state.angle_rate + row_deflection.dot(state.deflection) +
+                row_deflection_rate.dot(state.deflection_rate);
+    // row <- T * row * A, with A = [[0, 0, 1, 0], [0, 0, 0, I], [0, 0, 0, 0], [0, -Omega^2, 0, -2 Z Omega]].
+    const Dynamic next_deflection = -duration * row_deflection_rate.cwiseProduct(stiffness);
+    const Dynamic next_deflection_rate = duration * (row_deflection - row_deflection_rate.cwiseProduct(friction));
+    row_angle_rate = duration * row_angle;
+    row_angle = Scalar(0);
+    row_deflection = next_deflection;
+    row_deflection_rate = next_deflection_rate;
+  }
+  return result;
+}
+
+}  // namespace detail
+
+/// A state-to-state transfer in time `duration` (Sect. III): both states are mapped to the boundary values of y and
+/// its first 2 n_e + 1 derivatives (eq. (10)); the profile is the rest-to-rest polynomial between the two output
+/// values plus the Hermite polynomial that carries the remaining derivatives (higher ones zero up to (degree-1)/2).
+/// @throws InvalidInput for a bad state, duration, degree, or a robust order other than 1; NumericalLimit when the
+/// plan overflows or misses either state by more than 1e-6 of the transfer.
+template <class Scalar, int Modes>
+Plan<Scalar, Modes> plan_state_to_state(const ModalModel<Scalar, Modes>& model,
+                                        const ArmState<Scalar, Modes>& initial,
+                                        const ArmState<Scalar, Modes>& final_state, const Scalar& duration,
+                                        const ProfileOptions& options = {}) {
+  const int n = model.modes();
+  detail::validate_mode_count<Modes>(n);
+  detail::validate_duration(duration);
+  detail::require(options.robust_order == 1, "robust_order", options.robust_order,
+                  "1 for a state-to-state transfer");
+  detail::validate_state(initial, n, "initial");
+  detail::validate_state(final_state, n, "final");
+  const int degree = detail::resolve_degree(options, n);
+  const int half_order = (degree - 1) / 2;
+
+  const DesignOutput<Scalar, Modes> design = design_output(model);
+  using Dynamic = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+  Dynamic start = Dynamic::Zero(half_order + 1), end = Dynamic::Zero(half_order + 1);
+  start.head(2 * n + 2) = detail::output_derivatives(model, design, initial, duration, 2 * n + 2);
+  end.head(2 * n + 2) = detail::output_derivatives(model, design, final_state, duration, 2 * n + 2);
+  const Scalar first = start(0), travel = end(0) - start(0);
+  start(0) = end(0) = Scalar(0);  // the rest-to-rest part carries the output values
+  const RestProfile<Scalar> shape(half_order);
+  const HermiteProfile<Scalar> correction(start, end, 2 * n + 5);
+  ProfileShape<Scalar> profile;
+  profile.degree = degree;
+  profile.derivatives = [shape, correction, first, travel](int, const Scalar& x, Dynamic& out) {
+    for (Eigen::Index k = 0; k < out.size(); ++k) {
+      const int order = static_cast<int>(k);
+      out(k) = travel * shape.derivative(order, x) + correction.derivative(order, x);
+    }
+    out(0) += first;
+  };
+  return Plan<Scalar, Modes>(model, duration, profile, 1, initial, final_state);
+}
+
+}  // namespace flexarm
