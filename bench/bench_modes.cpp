@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "flexarm/arm_parameters.hpp"
+#include "flexarm/beam_modes.hpp"
 #include "flexarm/modal_model.hpp"
 
 namespace {

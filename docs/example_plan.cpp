@@ -1,7 +1,6 @@
 // The README's C++ example: the paper's move planned once, then evaluated in a 1 kHz control loop.
 #include <cstdio>
 #include <flexarm/flexarm.hpp>
-#include <flexarm/planner.hpp>
 
 int main() {
   const auto model = flexarm::ModalModel<double>::from_arm(flexarm::paper_arm<double>(), 3);  // n_e = 3

@@ -36,6 +36,23 @@ endforeach()
 
 add_subdirectory(install)
 
+# flexarm/modal_model.hpp needs Eigen alone (code given identified data takes neither Boost nor the beam modes):
+# a program built against Eigen and flexarm's include directory only, without flexarm::flexarm's Boost, and the
+# compiler's list of the headers it reads, which must name neither Boost nor the beam modes.
+add_executable(modal_model_eigen_only core/modal_model_eigen_only.cpp)
+target_include_directories(modal_model_eigen_only PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(modal_model_eigen_only PRIVATE Eigen3::Eigen flexarm_warnings)
+target_compile_features(modal_model_eigen_only PRIVATE cxx_std_17)
+add_test(NAME modal_model_eigen_only COMMAND modal_model_eigen_only)
+add_test(NAME modal_model_eigen_only_headers
+  COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -M -I${PROJECT_SOURCE_DIR}/include
+    "-I$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,;-I>"
+    ${CMAKE_CURRENT_SOURCE_DIR}/core/modal_model_eigen_only.cpp
+  COMMAND_EXPAND_LISTS)
+set_tests_properties(modal_model_eigen_only_headers PROPERTIES
+  PASS_REGULAR_EXPRESSION "flexarm/modal_model\\.hpp"
+  FAIL_REGULAR_EXPRESSION "boost/;beam_modes;characteristic_equation;arm_parameters")
+
 # The README's C++ example is a real program: it must build against the core alone and run.
 add_executable(example_plan ${PROJECT_SOURCE_DIR}/docs/example_plan.cpp)
 target_link_libraries(example_plan PRIVATE flexarm::flexarm flexarm_warnings)

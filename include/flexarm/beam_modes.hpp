@@ -1,7 +1,8 @@
 /// @file
 /// The beam modes of paper Sect. II: for each root b_i = beta_i l of the characteristic equation
 /// (characteristic_equation.hpp), the eigenfrequency omega_i = beta_i^2 sqrt(EI/rho) and the mode shape phi_i(x)
-/// of eq. (1), orthonormal with respect to the arm's kinetic energy (link, hub J0, payload Mp and Jp).
+/// of eq. (1), orthonormal with respect to the arm's kinetic energy (link, hub J0, payload Mp and Jp); and from
+/// them the modal model of eqs. (2)-(3) (ModalModel::from_arm).
 ///
 /// The mode shape uses decaying exponentials instead of sinh/cosh (see BeamMode):
 ///   phi(x) = a sin(beta x) + b cos(beta x) + g e^{beta (x - l)} + d e^{-beta x},
@@ -23,6 +24,7 @@
 #include "flexarm/arm_parameters.hpp"
 #include "flexarm/characteristic_equation.hpp"
 #include "flexarm/error.hpp"
+#include "flexarm/modal_model.hpp"
 
 namespace flexarm {
 
@@ -304,5 +306,25 @@ class BeamModes {
   ArmParameters<Scalar> arm_;
   std::vector<BeamMode<Scalar>> modes_;
 };
+
+/// ModalModel<Scalar, Modes>::from_arm(arm, modes, damping): J, and omega_i, phi_i'(0) and phi_i(l)/l of the first
+/// `modes` beam modes (Sect. II), with the damping ratios given (none: zeta_i = 0).
+/// @throws InvalidInput as BeamModes and the ModalModel constructor, and for a fixed-size model of another size;
+///         NumericalLimit as BeamModes.
+template <class Scalar, int Modes>
+ModalModel<Scalar, Modes> modal_model_from_arm(const ArmParameters<Scalar>& arm, int modes,
+                                               const std::optional<Eigen::Matrix<Scalar, Modes, 1>>& damping) {
+  using Vector = Eigen::Matrix<Scalar, Modes, 1>;
+  if (Modes != Eigen::Dynamic)
+    detail::require(modes == Modes, "modes", modes, "exactly " + std::to_string(Modes) + " for this fixed-size model");
+  const BeamModes<Scalar> beam(arm, modes);
+  Vector frequencies(modes), input_gains(modes), tip_gains(modes);
+  for (int i = 0; i < modes; ++i) {
+    frequencies(i) = beam[i].frequency;
+    input_gains(i) = beam[i].base_slope();
+    tip_gains(i) = beam[i].tip_value() / arm.length();
+  }
+  return ModalModel<Scalar, Modes>(beam.total_inertia(), frequencies, input_gains, tip_gains, damping);
+}
 
 }  // namespace flexarm

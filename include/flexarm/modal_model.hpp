@@ -2,18 +2,21 @@
 /// The modal model of eqs. (2)-(3) (with the modal damping of the paper's third remark):
 ///   J theta'' = tau,   delta_i'' + 2 zeta_i omega_i delta_i' + omega_i^2 delta_i = phi_i'(0) tau.
 /// Built from arm data through the beam modes, or directly from identified data (the paper's second remark).
+/// Needs Eigen alone, so that code given identified data takes neither Boost nor the beam modes.
 #pragma once
 
 #include <Eigen/Core>
-#include <boost/math/special_functions/fpclassify.hpp>
+#include <cmath>
 #include <optional>
 #include <string>
+#include <type_traits>
 
-#include "flexarm/arm_parameters.hpp"
-#include "flexarm/beam_modes.hpp"
 #include "flexarm/error.hpp"
 
 namespace flexarm {
+
+template <class Scalar>
+class ArmParameters;
 
 /// J, omega_i, phi_i'(0), phi_i(l)/l and zeta_i of n_e modes; `Modes` fixes n_e at compile time
 /// (Eigen::Dynamic, the default, sets it at run time).
@@ -37,7 +40,7 @@ class ModalModel {
         has_tip_gains_(tip_gains.has_value()) {
     const Eigen::Index n = frequencies.size();
     detail::require(n >= 1, "modes", n, "at least 1 mode");
-    detail::require(boost::math::isfinite(total_inertia) && total_inertia > 0, "total_inertia", total_inertia,
+    detail::require(is_finite(total_inertia) && total_inertia > 0, "total_inertia", total_inertia,
                     "a finite value > 0");
     const auto one_per_frequency = [n] { return std::to_string(n) + " (one per frequency)"; };
     if (input_gains.size() != n) detail::throw_size("input_gains", input_gains.size(), one_per_frequency());
@@ -47,33 +50,30 @@ class ModalModel {
     for (Eigen::Index i = 0; i < n; ++i) {
       const auto index = [i] { return "[" + std::to_string(i + 1) + "]"; };
       const Scalar previous = i == 0 ? Scalar(0) : frequencies(i - 1);
-      if (!(boost::math::isfinite(frequencies(i)) && frequencies(i) > previous))
+      if (!(is_finite(frequencies(i)) && frequencies(i) > previous))
         detail::throw_invalid("frequencies" + index(), frequencies(i),
                               i == 0 ? std::string("a finite value > 0")
                                      : "a finite value > frequencies[" + std::to_string(i) + "] = " +
                                            detail::format_value(previous) + " (strictly increasing)");
-      if (!(boost::math::isfinite(input_gains(i)) && input_gains(i) != 0))
+      if (!(is_finite(input_gains(i)) && input_gains(i) != 0))
         detail::throw_invalid("input_gains" + index(), input_gains(i), "a finite non-zero value");
-      if (!boost::math::isfinite(tip_gains_(i)))
+      if (!is_finite(tip_gains_(i)))
         detail::throw_invalid("tip_gains" + index(), tip_gains_(i), "a finite value");
-      if (!(boost::math::isfinite(damping_(i)) && damping_(i) >= 0 && damping_(i) < 1))
+      if (!(is_finite(damping_(i)) && damping_(i) >= 0 && damping_(i) < 1))
         detail::throw_invalid("damping" + index(), damping_(i), "[0, 1)");
     }
   }
 
   /// From arm data: the first `modes` beam modes (Sect. II), optionally with damping ratios.
+  /// The construction lives with the beam modes (modal_model_from_arm in beam_modes.hpp, also included by
+  /// flexarm.hpp), found by argument-dependent lookup where from_arm is called: this header needs Eigen alone.
+  /// A template only so that instantiating the class (`template class ModalModel<double>;`) does not need it.
+  /// @throws InvalidInput as BeamModes and the constructor above; NumericalLimit as BeamModes.
+  template <class Arm = ArmParameters<Scalar>>
   static ModalModel from_arm(const ArmParameters<Scalar>& arm, int modes,
                              const std::optional<Vector>& damping = std::nullopt) {
-    if (Modes != Eigen::Dynamic)
-      detail::require(modes == Modes, "modes", modes, "exactly " + std::to_string(Modes) + " for this fixed-size model");
-    const BeamModes<Scalar> beam(arm, modes);
-    Vector frequencies(modes), input_gains(modes), tip_gains(modes);
-    for (int i = 0; i < modes; ++i) {
-      frequencies(i) = beam[i].frequency;
-      input_gains(i) = beam[i].base_slope();
-      tip_gains(i) = beam[i].tip_value() / arm.length();
-    }
-    return ModalModel(beam.total_inertia(), frequencies, input_gains, tip_gains, damping);
+    static_assert(std::is_same_v<Arm, ArmParameters<Scalar>>, "from_arm takes no template argument");
+    return modal_model_from_arm(arm, modes, damping);
   }
 
   int modes() const noexcept { return static_cast<int>(frequencies_.size()); }
@@ -109,6 +109,12 @@ class ModalModel {
   }
 
  private:
+  /// std::isfinite, or the scalar type's own (Boost.Multiprecision's) found by argument-dependent lookup.
+  static bool is_finite(const Scalar& value) {
+    using std::isfinite;
+    return isfinite(value);
+  }
+
   Scalar total_inertia_;
   Vector frequencies_;
   Vector input_gains_;

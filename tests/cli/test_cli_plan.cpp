@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
+#include "flexarm/beam_modes.hpp"
 #include "flexarm/planner.hpp"
 #include "table.hpp"
 

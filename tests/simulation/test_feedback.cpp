@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <flexarm/arm_parameters.hpp>
+#include <flexarm/beam_modes.hpp>
 #include <flexarm/modal_model.hpp>
 #include <flexarm/planner.hpp>
 #include <flexarm/simulation/laws.hpp>
