@@ -88,8 +88,8 @@ void BM_FixedStepRk4(benchmark::State& state) {
       s.angle = x(0);
       s.deflection = x.segment(1, n);
       s.deflection_rate = x.tail(n);
-      s.clamped_angle = s.angle + p.input_gains().dot(s.deflection);
-      s.tip_angle = s.angle + p.tip_gains().dot(s.deflection);
+      s.clamped_angle = clamped_angle(p, s.angle, s.deflection);
+      s.tip_angle = tip_angle(p, s.angle, s.deflection);
       result.samples.push_back(std::move(s));
     };
     record(0);

@@ -2,11 +2,13 @@
 /// The modal model of eqs. (2)-(3) (with the modal damping of the paper's third remark):
 ///   J theta'' = tau,   delta_i'' + 2 zeta_i omega_i delta_i' + omega_i^2 delta_i = phi_i'(0) tau.
 /// Built from arm data through the beam modes, or directly from identified data (the paper's second remark).
+/// Also here: the two outputs the model's gains define, the clamped angle (eq. (4)) and the tip angle (eq. (5)).
 /// Needs Eigen alone, so that code given identified data takes neither Boost nor the beam modes.
 #pragma once
 
 #include <Eigen/Core>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -122,5 +124,32 @@ class ModalModel {
   Vector damping_;
   bool has_tip_gains_;
 };
+
+/// theta_c = theta + sum_i phi_i'(0) delta_i, eq. (4): the angle of the link's tangent at the hub. Linear, so
+/// theta_c' is the same function of (theta', delta').
+template <class Scalar, int Modes, class Deflection>
+Scalar clamped_angle(const ModalModel<Scalar, Modes>& model, const Scalar& angle,
+                     const Eigen::MatrixBase<Deflection>& deflection) noexcept {
+  return angle + model.input_gains().dot(deflection);
+}
+
+/// y_t = theta + sum_i (phi_i(l)/l) delta_i, eq. (5): the tip's angle seen from the joint; NaN when the model has
+/// no tip gains. Linear, so y_t' is the same function of (theta', delta').
+template <class Scalar, int Modes, class Deflection>
+Scalar tip_angle(const ModalModel<Scalar, Modes>& model, const Scalar& angle,
+                 const Eigen::MatrixBase<Deflection>& deflection) noexcept {
+  return model.has_tip_gains() ? Scalar(angle + model.tip_gains().dot(deflection))
+                               : std::numeric_limits<Scalar>::quiet_NaN();
+}
+
+/// Sets a sample's theta_c, theta_c' and y_t, y_t' from its theta, theta', delta and delta' (any record with those
+/// fields: a plan's sample, a simulation's).
+template <class Scalar, int Modes, class Sample>
+void set_clamped_and_tip_angles(const ModalModel<Scalar, Modes>& model, Sample& sample) noexcept {
+  sample.clamped_angle = clamped_angle(model, sample.angle, sample.deflection);
+  sample.clamped_angle_rate = clamped_angle(model, sample.angle_rate, sample.deflection_rate);
+  sample.tip_angle = tip_angle(model, sample.angle, sample.deflection);
+  sample.tip_angle_rate = tip_angle(model, sample.angle_rate, sample.deflection_rate);
+}
 
 }  // namespace flexarm

@@ -214,14 +214,7 @@ class Plan {
       out.deflection_acceleration = -(2 * model_.damping().cwiseProduct(omega).cwiseProduct(out.deflection_rate) +
                                       omega.cwiseProduct(omega).cwiseProduct(out.deflection));
     }
-    out.clamped_angle = out.angle + model_.input_gains().dot(out.deflection);          // eq. (4)
-    out.clamped_angle_rate = out.angle_rate + model_.input_gains().dot(out.deflection_rate);
-    if (model_.has_tip_gains()) {
-      out.tip_angle = out.angle + model_.tip_gains().dot(out.deflection);              // eq. (5)
-      out.tip_angle_rate = out.angle_rate + model_.tip_gains().dot(out.deflection_rate);
-    } else {
-      out.tip_angle = out.tip_angle_rate = std::numeric_limits<Scalar>::quiet_NaN();
-    }
+    set_clamped_and_tip_angles(model_, out);  // eqs. (4), (5)
     return status;
   }
 

@@ -17,16 +17,15 @@ TorqueLaw pd_feedforward_law(const Plan<double>& plan, const ModalModel<double>&
   detail::require(std::isfinite(kp) && kp > 0, "kp", kp, "a finite gain > 0 [N m/rad]");
   detail::require(std::isfinite(kd) && kd > 0, "kd", kd, "a finite gain > 0 [N m s/rad]");
   auto shared = std::make_shared<const Plan<double>>(plan);
-  const Eigen::VectorXd& gains = plant.input_gains();  // copied into the law
-  return [shared, gains, kp, kd](double t, const PlantState& state) {
-    if (state.deflection.size() != gains.size() || state.deflection_rate.size() != gains.size())
+  return [shared, plant, kp, kd](double t, const PlantState& state) {
+    if (state.deflection.size() != plant.modes() || state.deflection_rate.size() != plant.modes())
       detail::throw_size("state deflection", state.deflection.size(),
-                         std::to_string(gains.size()) + " (the mode count of the plant given to pd_feedforward_law)");
+                         std::to_string(plant.modes()) + " (the mode count of the plant given to pd_feedforward_law)");
     // A fresh sample per call (three small vectors) keeps the law safe to share between threads.
     PlanSample<double> desired = shared->make_sample();
     shared->evaluate(t, desired);
-    const double clamped = state.angle + gains.dot(state.deflection);                 // eq. (4) on the plant
-    const double clamped_rate = state.angle_rate + gains.dot(state.deflection_rate);
+    const double clamped = clamped_angle(plant, state.angle, state.deflection);  // on the plant, with its gains
+    const double clamped_rate = clamped_angle(plant, state.angle_rate, state.deflection_rate);
     return shared->torque(t) + kp * (desired.clamped_angle - clamped) + kd * (desired.clamped_angle_rate - clamped_rate);
   };
 }

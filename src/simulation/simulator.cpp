@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <sstream>
 
 #include "flexarm/error.hpp"
@@ -92,14 +91,7 @@ class Plant {
     s.angle_rate = x(n + 1);
     s.deflection = x.segment(1, n);
     s.deflection_rate = x.tail(n);
-    s.clamped_angle = s.angle + model.input_gains().dot(s.deflection);  // eq. (4)
-    s.clamped_angle_rate = s.angle_rate + model.input_gains().dot(s.deflection_rate);
-    if (model.has_tip_gains()) {  // eq. (5)
-      s.tip_angle = s.angle + model.tip_gains().dot(s.deflection);
-      s.tip_angle_rate = s.angle_rate + model.tip_gains().dot(s.deflection_rate);
-    } else {
-      s.tip_angle = s.tip_angle_rate = std::numeric_limits<double>::quiet_NaN();
-    }
+    set_clamped_and_tip_angles(model, s);  // eqs. (4), (5)
     return s;
   }
 
