@@ -50,7 +50,7 @@ void cvode(benchmark::State& state, Method method) {
     result = simulate(p, law, {}, times, options);
     benchmark::DoNotOptimize(result.samples.back().angle);
   }
-  state.counters["cvode_steps"] = static_cast<double>(result.steps);
+  state.counters["cvode_steps"] = static_cast<double>(result.statistics.steps);
   state.counters["rhs_evals"] = static_cast<double>(result.statistics.rhs_evaluations);
   state.counters["jac_evals"] = static_cast<double>(result.statistics.jacobian_evaluations);
   state.counters["tail_energy_ratio"] = energy_ratio(result, p);

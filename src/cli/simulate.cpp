@@ -45,8 +45,8 @@ ArmInput plant_input(const ArmInput& model, const SimulateOptions& options) {
   return plant;
 }
 
-simulation::PlantState initial_state(const Plan<double>& plan, int plant_modes, const SimulateOptions& options) {
-  simulation::PlantState state;
+ArmState<double> initial_state(const Plan<double>& plan, int plant_modes, const SimulateOptions& options) {
+  ArmState<double> state;
   const auto& start = plan.initial_state();
   state.angle = options.initial_angle_deg ? *options.initial_angle_deg * kDegree : start.angle;
   state.angle_rate = options.initial_rate_deg ? *options.initial_rate_deg * kDegree : start.angle_rate;
@@ -95,7 +95,7 @@ std::string summary_text(const simulation::ResidualSummary& summary, const simul
                 "during the move: peak |delta_i| %.6g, peak |tau| %.6g N m; CVODE steps %ld%s\n",
                 duration, summary.tail_samples, settle, summary.max_deflection, summary.max_deflection_rate,
                 summary.max_clamped_error, summary.max_tip_error, summary.max_vibration_energy,
-                summary.peak_deflection_during_move, summary.peak_torque, result.steps,
+                summary.peak_deflection_during_move, summary.peak_torque, result.statistics.steps,
                 result.saturated_samples ? ("; torque saturated at " + std::to_string(result.saturated_samples) + " samples").c_str() : "");
   return text;
 }
@@ -117,7 +117,7 @@ void run_simulate(const CommonOptions& common, const PlanOptions& options, const
 
   const ArmInput plant_description = plant_input(input, sim);
   const ModalModel<double> plant = build_model(plant_description, sim.plant_modes ? sim.plant_modes : std::optional<int>(model.modes()));
-  const simulation::PlantState initial = initial_state(plan, plant.modes(), sim);
+  const ArmState<double> initial = initial_state(plan, plant.modes(), sim);
 
   simulation::SimulationOptions settings;
   settings.breakpoints = {plan.duration()};
@@ -166,7 +166,7 @@ void run_simulate(const CommonOptions& common, const PlanOptions& options, const
                                {"max_vibration_energy", summary.max_vibration_energy},
                                {"peak_torque", summary.peak_torque},
                                {"peak_deflection_during_move", summary.peak_deflection_during_move},
-                               {"steps", result.steps},
+                               {"steps", result.statistics.steps},
                                {"saturated_samples", result.saturated_samples}};
     nlohmann::json document = {
         {"command", "simulate"},

@@ -10,14 +10,14 @@ namespace flexarm::simulation {
 
 TorqueLaw feedforward_law(const Plan<double>& plan) {
   auto shared = std::make_shared<const Plan<double>>(plan);
-  return [shared](double t, const PlantState&) { return shared->torque(t); };
+  return [shared](double t, const ArmState<double>&) { return shared->torque(t); };
 }
 
 TorqueLaw pd_feedforward_law(const Plan<double>& plan, const ModalModel<double>& plant, double kp, double kd) {
   detail::require(std::isfinite(kp) && kp > 0, "kp", kp, "a finite gain > 0 [N m/rad]");
   detail::require(std::isfinite(kd) && kd > 0, "kd", kd, "a finite gain > 0 [N m s/rad]");
   auto shared = std::make_shared<const Plan<double>>(plan);
-  return [shared, plant, kp, kd](double t, const PlantState& state) {
+  return [shared, plant, kp, kd](double t, const ArmState<double>& state) {
     if (state.deflection.size() != plant.modes() || state.deflection_rate.size() != plant.modes())
       detail::throw_size("state deflection", state.deflection.size(),
                          std::to_string(plant.modes()) + " (the mode count of the plant given to pd_feedforward_law)");

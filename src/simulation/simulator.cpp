@@ -26,7 +26,7 @@ class Plant {
 
   int size() const noexcept { return 2 * (n_ + 1); }
 
-  const PlantState& unpack(const Eigen::Ref<const Eigen::VectorXd>& x) {
+  const ArmState<double>& unpack(const Eigen::Ref<const Eigen::VectorXd>& x) {
     scratch_.angle = x(0);
     scratch_.deflection = x.segment(1, n_);
     scratch_.angle_rate = x(n_ + 1);
@@ -102,11 +102,11 @@ class Plant {
   double inverse_inertia_;
   Eigen::VectorXd input_gains_;
   Eigen::ArrayXd stiffness_, damping_;
-  PlantState scratch_;
+  ArmState<double> scratch_;
   Eigen::VectorXd perturbed_, gradient_;
 };
 
-void validate(const ModalModel<double>& plant, const TorqueLaw& law, const PlantState& initial,
+void validate(const ModalModel<double>& plant, const TorqueLaw& law, const ArmState<double>& initial,
               const std::vector<double>& times, const SimulationOptions& options) {
   if (!law) throw InvalidInput("law", "law is empty: allowed a callable torque law");
   if (times.empty()) detail::throw_size("sample_times", 0, "at least 1 time");
@@ -146,7 +146,7 @@ void validate(const ModalModel<double>& plant, const TorqueLaw& law, const Plant
 
 }  // namespace
 
-SimulationResult simulate(const ModalModel<double>& plant, const TorqueLaw& law, const PlantState& initial,
+SimulationResult simulate(const ModalModel<double>& plant, const TorqueLaw& law, const ArmState<double>& initial,
                           const std::vector<double>& sample_times, const SimulationOptions& options) {
   validate(plant, law, initial, sample_times, options);
   const int n = plant.modes();
@@ -211,7 +211,6 @@ SimulationResult simulate(const ModalModel<double>& plant, const TorqueLaw& law,
 
   for (const auto& s : result.samples) result.saturated_samples += s.torque_saturated ? 1 : 0;
   result.statistics = integrator.stats();
-  result.steps = result.statistics.steps;
   result.warnings = integrator.warnings();
   return result;
 }

@@ -83,7 +83,7 @@ Decay measure_decay(const SimulationResult& result, Error&& error) {
 struct Case {
   std::string name;
   ModalModel<double> plant;
-  PlantState initial;
+  ArmState<double> initial;
 };
 
 }  // namespace
@@ -93,7 +93,7 @@ TEST_CASE("PD + feedforward, eq. (15): exponential convergence on a perturbed pl
   const auto model = ModalModel<double>::from_arm(arm, 3);
   const auto plan = plan_rest_to_rest(model, RestToRest<double>{0, kFinal, kT});
 
-  PlantState deflected;
+  ArmState<double> deflected;
   deflected.deflection = Eigen::Vector3d(5e-3, -2e-3, 1e-3);  // ~20 % of the move's peak deflection (0.023)
   const std::vector<Case> cases = {
       {"EI 10 % low", ModalModel<double>::from_arm(arm.modified([](auto& d) { d.flexural_rigidity *= 0.9; }), 3), {}},

@@ -21,7 +21,7 @@ const double kT = 2.0;           // T = 2 s
 
 // The rigid-body baseline: y(t) = theta_f (10 s^3 - 15 s^4 + 6 s^5), s = t / T, and tau = J y''(t) on [0, T].
 TorqueLaw rigid_quintic_law(double J, double final_angle, double T) {
-  return [=](double t, const PlantState&) {
+  return [=](double t, const ArmState<double>&) {
     if (t < 0 || t > T) return 0.0;
     const double s = t / T;
     return J * final_angle / (T * T) * (60 * s - 180 * s * s + 120 * s * s * s);
@@ -65,7 +65,7 @@ TEST_CASE("the paper's example: 90 deg in T = 2 s, n_e = 3, degree 19, on the ma
     state_error = std::max(state_error, (s.deflection - desired.deflection).cwiseAbs().maxCoeff());
     state_error = std::max(state_error, std::abs(s.clamped_angle - desired.clamped_angle));
   }
-  WARN("paper example, " << (method == Method::bdf ? "BDF" : "Adams") << ", " << result.steps
+  WARN("paper example, " << (method == Method::bdf ? "BDF" : "Adams") << ", " << result.statistics.steps
                          << " steps: |delta(T)|/peak = " << deflection_ratio << ", |delta'(T)|/peak = " << rate_ratio
                          << ", tail energy/peak = " << energy_ratio << ", max |theta_c - theta_f| tail = "
                          << summary.max_clamped_error << ", max |sim - plan| = " << state_error

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 using Catch::Matchers::Contains;
+using flexarm::ArmState;
 using flexarm::InvalidInput;
 using flexarm::ModalModel;
 using namespace flexarm::simulation;
@@ -19,7 +20,7 @@ ModalModel<double> plant() {
   return ModalModel<double>(0.4, Eigen::Vector2d(25.0, 78.0), Eigen::Vector2d(2.0, -1.5), Eigen::Vector2d(-0.9, 0.5));
 }
 
-const TorqueLaw kConstant = [](double, const PlantState&) { return 0.5; };
+const TorqueLaw kConstant = [](double, const ArmState<double>&) { return 0.5; };
 
 // Runs `body` with file descriptor 2 redirected to a temporary file; returns what was written to it.
 template <class Body>
@@ -50,7 +51,7 @@ std::string captured_stderr(Body&& body) {
 }  // namespace
 
 TEST_CASE("a torque law returning NaN gives TorqueLawError with the time") {
-  const TorqueLaw law = [](double t, const PlantState&) {
+  const TorqueLaw law = [](double t, const ArmState<double>&) {
     return t < 0.3 ? 1.0 : std::numeric_limits<double>::quiet_NaN();
   };
   std::string printed = captured_stderr([&] {
@@ -67,9 +68,9 @@ TEST_CASE("a torque law returning NaN gives TorqueLawError with the time") {
     CHECK(error.function() == "torque law");
   }
   // NaN at the very first evaluation (the initial sample) and infinity are caught too.
-  CHECK_THROWS_AS(simulate(plant(), [](double, const PlantState&) { return std::nan(""); }, {}, {0.0}),
+  CHECK_THROWS_AS(simulate(plant(), [](double, const ArmState<double>&) { return std::nan(""); }, {}, {0.0}),
                   TorqueLawError);
-  CHECK_THROWS_AS(simulate(plant(), [](double t, const PlantState&) { return t > 0 ? HUGE_VAL : 0.0; }, {},
+  CHECK_THROWS_AS(simulate(plant(), [](double t, const ArmState<double>&) { return t > 0 ? HUGE_VAL : 0.0; }, {},
                            uniform_times(0, 1, 4)),
                   TorqueLawError);
 }
@@ -78,7 +79,7 @@ TEST_CASE("an exception thrown by the torque law reaches the caller unchanged") 
   struct Custom : std::runtime_error {
     using std::runtime_error::runtime_error;
   };
-  const TorqueLaw law = [](double t, const PlantState&) {
+  const TorqueLaw law = [](double t, const ArmState<double>&) {
     if (t > 0.5) throw Custom("sensor dropout");
     return 0.1;
   };
@@ -120,13 +121,13 @@ TEST_CASE("the sample grid must be non-empty, finite and strictly increasing") {
 
 TEST_CASE("the initial state must match the plant") {
   const auto times = uniform_times(0, 1, 10);
-  PlantState wrong;
+  ArmState<double> wrong;
   wrong.deflection = Eigen::Vector3d::Zero();
   CHECK_THROWS_WITH(simulate(plant(), kConstant, wrong, times), Contains("initial.deflection has 3 values"));
-  PlantState not_finite;
+  ArmState<double> not_finite;
   not_finite.angle_rate = std::nan("");
   CHECK_THROWS_WITH(simulate(plant(), kConstant, not_finite, times), Contains("initial.angle_rate"));
-  PlantState nan_deflection;
+  ArmState<double> nan_deflection;
   nan_deflection.deflection_rate = Eigen::Vector2d(0, HUGE_VAL);
   CHECK_THROWS_WITH(simulate(plant(), kConstant, nan_deflection, times), Contains("initial.deflection_rate[1]"));
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <flexarm/simulation/simulator.hpp>
 
+using flexarm::ArmState;
 using flexarm::ModalModel;
 using namespace flexarm::simulation;
 
@@ -30,7 +31,7 @@ TEST_CASE("constant torque: theta = tau t^2 / 2J, delta_i = phi_i'(0) tau (1 - c
   const Method method = GENERATE(Method::bdf, Method::adams);
   SimulationOptions options;
   options.method = method;
-  const auto result = simulate(plant, [tau](double, const PlantState&) { return tau; }, {}, times, options);
+  const auto result = simulate(plant, [tau](double, const ArmState<double>&) { return tau; }, {}, times, options);
   REQUIRE(result.samples.size() == times.size());
 
   double angle_error = 0, angle_peak = 0, deflection_error = 0, deflection_peak = 0, rate_error = 0, rate_peak = 0;
@@ -55,7 +56,7 @@ TEST_CASE("constant torque: theta = tau t^2 / 2J, delta_i = phi_i'(0) tau (1 - c
     tip_error = std::max(tip_error, std::abs(s.tip_angle_rate - (s.angle_rate + plant.tip_gains().dot(s.deflection_rate))));
     CHECK(s.torque == tau);
   }
-  INFO("method " << (method == Method::bdf ? "BDF" : "Adams") << ", steps " << result.steps);
+  INFO("method " << (method == Method::bdf ? "BDF" : "Adams") << ", steps " << result.statistics.steps);
   INFO("relative errors: angle " << angle_error / angle_peak << ", deflection " << deflection_error / deflection_peak
                                  << ", deflection rate " << rate_error / rate_peak);
   // rtol 1e-10 bounds the local error per step; on an undamped oscillator the global error of a multistep
@@ -68,22 +69,22 @@ TEST_CASE("constant torque: theta = tau t^2 / 2J, delta_i = phi_i'(0) tau (1 - c
   CHECK(rate_error / rate_peak < bound);
   CHECK(clamped_error < 1e-15);
   CHECK(tip_error < 1e-13);
-  CHECK(result.steps > 0);
-  CHECK(result.statistics.rhs_evaluations > result.steps);
+  CHECK(result.statistics.steps > 0);
+  CHECK(result.statistics.rhs_evaluations > result.statistics.steps);
   CHECK(result.statistics.jacobian_evaluations > 0);  // the Jacobian is given to CVODE and used
-  WARN("constant torque, " << (method == Method::bdf ? "BDF" : "Adams") << ": steps " << result.steps
+  WARN("constant torque, " << (method == Method::bdf ? "BDF" : "Adams") << ": steps " << result.statistics.steps
                            << ", rel. errors angle " << angle_error / angle_peak << ", deflection "
                            << deflection_error / deflection_peak << ", rate " << rate_error / rate_peak);
 }
 
 TEST_CASE("free damped oscillation of every mode, theta at rest") {
   const auto plant = identified_plant(true);
-  PlantState initial;
+  ArmState<double> initial;
   initial.angle = 0.3;
   initial.deflection = Eigen::Vector3d(1e-2, -5e-3, 2e-3);
   initial.deflection_rate = Eigen::Vector3d(0.1, 0.0, -0.2);
   const auto times = uniform_times(0, 3, 3000);
-  const auto result = simulate(plant, [](double, const PlantState&) { return 0.0; }, initial, times);
+  const auto result = simulate(plant, [](double, const ArmState<double>&) { return 0.0; }, initial, times);
 
   double error = 0, peak = 0;
   for (const auto& s : result.samples) {
@@ -99,7 +100,7 @@ TEST_CASE("free damped oscillation of every mode, theta at rest") {
       peak = std::max(peak, std::abs(exact));
     }
   }
-  INFO("relative error " << error / peak << ", steps " << result.steps);
+  INFO("relative error " << error / peak << ", steps " << result.statistics.steps);
   CHECK(error / peak < 1e-7);  // same reasoning as for the constant torque
   // Damping only removes energy.
   for (std::size_t k = 1; k < result.samples.size(); ++k) {
@@ -115,10 +116,10 @@ TEST_CASE("state feedback on theta: J theta'' = -k theta - c theta' is a damped 
   // state-dependent path of the right-hand side and the differenced part of the Jacobian.
   const auto plant = identified_plant();
   const double J = plant.total_inertia(), k = 16 * J, c = 2 * 0.3 * 4 * J;  // w_n = 4 rad/s, zeta = 0.3
-  PlantState initial;
+  ArmState<double> initial;
   initial.angle = 1.0;
   const auto times = uniform_times(0, 5, 500);
-  const auto law = [k, c](double, const PlantState& x) { return -k * x.angle - c * x.angle_rate; };
+  const auto law = [k, c](double, const ArmState<double>& x) { return -k * x.angle - c * x.angle_rate; };
   const auto result = simulate(plant, law, initial, times);
   const double wn = 4, z = 0.3, wd = wn * std::sqrt(1 - z * z);
   double error = 0;
@@ -136,7 +137,7 @@ TEST_CASE("torque saturation clips |tau| to the limit") {
   SimulationOptions options;
   options.torque_limit = 0.25;
   const auto times = uniform_times(0, 1, 100);
-  const auto result = simulate(plant, [](double t, const PlantState&) { return t < 0.5 ? 3.0 : -0.1; }, {}, times,
+  const auto result = simulate(plant, [](double t, const ArmState<double>&) { return t < 0.5 ? 3.0 : -0.1; }, {}, times,
                                [&] { auto o = options; o.breakpoints = {0.5}; return o; }());
   const double J = plant.total_inertia();
   for (const auto& s : result.samples) {
@@ -155,7 +156,7 @@ TEST_CASE("torque saturation clips |tau| to the limit") {
 TEST_CASE("a breakpoint at a torque step keeps the piecewise closed form") {
   const auto plant = identified_plant();
   const double J = plant.total_inertia(), t_step = 0.6180339887;
-  const auto law = [t_step](double t, const PlantState&) { return t < t_step ? 1.0 : 0.0; };
+  const auto law = [t_step](double t, const ArmState<double>&) { return t < t_step ? 1.0 : 0.0; };
   const auto times = uniform_times(0, 1.5, 150);
   auto check_run = [&](const SimulationOptions& options) {
     const auto result = simulate(plant, law, {}, times, options);
@@ -165,7 +166,7 @@ TEST_CASE("a breakpoint at a torque step keeps the piecewise closed form") {
       const double exact = t < t_step ? t * t / (2 * J) : t_step * t_step / (2 * J) + t_step / J * (t - t_step);
       error = std::max(error, std::abs(s.angle - exact));
     }
-    return std::make_pair(error, result.steps);
+    return std::make_pair(error, result.statistics.steps);
   };
   SimulationOptions with_break;
   with_break.breakpoints = {t_step, -1.0, 7.0};  // outside the span: ignored
@@ -179,10 +180,10 @@ TEST_CASE("a breakpoint at a torque step keeps the piecewise closed form") {
 
 TEST_CASE("outputs: one sample gives the initial state, and no tip gains give a NaN tip angle") {
   const auto plant = identified_plant(false, false);
-  PlantState initial;
+  ArmState<double> initial;
   initial.angle = 0.1;
   initial.deflection = Eigen::Vector3d(1e-3, 0, 0);
-  const auto result = simulate(plant, [](double, const PlantState&) { return 0.5; }, initial, {2.0});
+  const auto result = simulate(plant, [](double, const ArmState<double>&) { return 0.5; }, initial, {2.0});
   REQUIRE(result.samples.size() == 1);
   const auto& s = result.samples.front();
   CHECK(s.time == 2.0);
@@ -190,7 +191,7 @@ TEST_CASE("outputs: one sample gives the initial state, and no tip gains give a 
   CHECK(s.torque == 0.5);
   CHECK(s.clamped_angle == Approx(0.1 + plant.input_gains()(0) * 1e-3).epsilon(1e-15));
   CHECK(std::isnan(s.tip_angle));
-  CHECK(result.steps == 0);
+  CHECK(result.statistics.steps == 0);
 }
 
 TEST_CASE("vibration energy is 1/2 sum (delta_i'^2 + w_i^2 delta_i^2)") {

@@ -11,23 +11,16 @@
 #include <string>
 #include <vector>
 
+#include "flexarm/arm_state.hpp"
 #include "flexarm/modal_model.hpp"
 #include "flexarm/simulation/cvode.hpp"
 #include "flexarm/simulation/error.hpp"
 
 namespace flexarm::simulation {
 
-/// The plant's state: theta, theta', delta, delta'. Deflection vectors have the plant's mode count
-/// (empty means zero when given as an initial state).
-struct PlantState {
-  double angle = 0;       ///< theta [rad], the pinned angle
-  double angle_rate = 0;  ///< theta' [rad/s]
-  Eigen::VectorXd deflection;       ///< delta_i
-  Eigen::VectorXd deflection_rate;  ///< delta_i'
-};
-
-/// tau(t, state) [N m]. Must return a finite value; it may throw (the exception reaches simulate's caller).
-using TorqueLaw = std::function<double(double t, const PlantState& state)>;
+/// tau(t, state) [N m] of the plant's state (theta, theta', delta, delta'; deflections with the plant's mode count).
+/// Must return a finite value; it may throw (the exception reaches simulate's caller).
+using TorqueLaw = std::function<double(double t, const ArmState<double>& state)>;
 
 struct SimulationOptions {
   /// CVODE's tolerances: per component, |local error| <= rtol |x| + atol. At the defaults the integration
@@ -61,21 +54,20 @@ struct SimulationSample {
 
 struct SimulationResult {
   std::vector<SimulationSample> samples;  ///< one per requested time, in order
-  long steps = 0;                         ///< CVODE internal steps (= statistics.steps)
-  IntegratorStats statistics;             ///< all of CVODE's counters
+  IntegratorStats statistics;             ///< all of CVODE's counters (statistics.steps: its internal steps)
   long saturated_samples = 0;             ///< samples where the torque was clipped
   std::vector<std::string> warnings;      ///< CVODE warnings, captured (never printed)
 };
 
-/// Integrates the plant from `initial` at sample_times.front() and reports it at every sample time
-/// (CVODE's dense output, CV_NORMAL). The Jacobian given to CVODE is exact for the plant; the torque law's
-/// dependence on the state enters it by forward differences of the law (exact for the linear PD law up to
-/// rounding; it only steers the Newton iteration, not the accuracy).
+/// Integrates the plant from `initial` (empty deflection vectors mean zero) at sample_times.front() and reports it
+/// at every sample time (CVODE's dense output, CV_NORMAL). The Jacobian given to CVODE is exact for the plant; the
+/// torque law's dependence on the state enters it by forward differences of the law (exact for the linear PD law up
+/// to rounding; it only steers the Newton iteration, not the accuracy).
 /// @throws flexarm::InvalidInput for an empty or not strictly increasing or non-finite sample grid, a
 ///         tolerance <= 0, max_steps < 1, a torque_limit <= 0, an initial state of the wrong size or not finite.
 /// @throws TorqueLawError when the law returns NaN or infinity; the law's own exceptions pass through unchanged.
 /// @throws SimulationError when CVODE fails (including the step budget running out), with CVODE's message.
-SimulationResult simulate(const ModalModel<double>& plant, const TorqueLaw& law, const PlantState& initial,
+SimulationResult simulate(const ModalModel<double>& plant, const TorqueLaw& law, const ArmState<double>& initial,
                           const std::vector<double>& sample_times, const SimulationOptions& options = {});
 
 /// n + 1 equally spaced times from t0 to t1 inclusive (n >= 1): the usual sample grid.
