@@ -6,6 +6,7 @@
 
 #include <complex>
 #include <flexarm/arm_parameters.hpp>
+#include <flexarm/beam_modes.hpp>
 #include <flexarm/identification/identification.hpp>
 #include <random>
 #include <unsupported/Eigen/FFT>

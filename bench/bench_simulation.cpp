@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <flexarm/arm_parameters.hpp>
+#include <flexarm/beam_modes.hpp>
 #include <flexarm/modal_model.hpp>
 #include <flexarm/planner.hpp>
 #include <flexarm/simulation/laws.hpp>
@@ -49,7 +50,7 @@ void cvode(benchmark::State& state, Method method) {
     result = simulate(p, law, {}, times, options);
     benchmark::DoNotOptimize(result.samples.back().angle);
   }
-  state.counters["cvode_steps"] = static_cast<double>(result.steps);
+  state.counters["cvode_steps"] = static_cast<double>(result.statistics.steps);
   state.counters["rhs_evals"] = static_cast<double>(result.statistics.rhs_evaluations);
   state.counters["jac_evals"] = static_cast<double>(result.statistics.jacobian_evaluations);
   state.counters["tail_energy_ratio"] = energy_ratio(result, p);
@@ -87,8 +88,8 @@ void BM_FixedStepRk4(benchmark::State& state) {
       s.angle = x(0);
       s.deflection = x.segment(1, n);
       s.deflection_rate = x.tail(n);
-      s.clamped_angle = s.angle + p.input_gains().dot(s.deflection);
-      s.tip_angle = s.angle + p.tip_gains().dot(s.deflection);
+      s.clamped_angle = clamped_angle(p, s.angle, s.deflection);
+      s.tip_angle = tip_angle(p, s.angle, s.deflection);
       result.samples.push_back(std::move(s));
     };
     record(0);

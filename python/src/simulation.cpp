@@ -10,25 +10,6 @@
 namespace flexarm::python {
 namespace {
 
-// The one place where the simulator's state meets the module's ArmState: if simulation::PlantState becomes
-// flexarm::ArmState<double>, these two functions are what changes.
-simulation::PlantState plant_state_of(const ArmState<double>& state) {
-  simulation::PlantState plant;
-  plant.angle = state.angle;
-  plant.angle_rate = state.angle_rate;
-  plant.deflection = state.deflection;
-  plant.deflection_rate = state.deflection_rate;
-  return plant;
-}
-
-ArmState<double> arm_state_of(const simulation::PlantState& plant) {
-  ArmState<double> state;
-  state.angle = plant.angle;
-  state.angle_rate = plant.angle_rate;
-  state.deflection = plant.deflection;
-  state.deflection_rate = plant.deflection_rate;
-  return state;
-}
 
 simulation::Method method_of(const std::string& name) {
   if (name == "bdf") return simulation::Method::bdf;
@@ -64,7 +45,7 @@ py::dict result_of(const simulation::SimulationResult& result, int modes) {
   out["saturated"] = saturated;
   out["delta"] = deflection;
   out["delta_dot"] = deflection_rate;
-  out["steps"] = result.steps;
+  out["steps"] = result.statistics.steps;
   out["saturated_samples"] = result.saturated_samples;
   out["warnings"] = result.warnings;
   return out;
@@ -97,9 +78,9 @@ py::dict simulate_with(const ModalModel<double>& plant, const py::object& law, c
   } else if (PyCallable_Check(law.ptr()) && !kp) {
     // Called with the GIL, which the integration releases; the callable is shared, not copied, by the law's copies.
     auto callable = std::make_shared<py::object>(law);
-    torque_law = [callable](double t, const simulation::PlantState& state) {
+    torque_law = [callable](double t, const ArmState<double>& state) {
       py::gil_scoped_acquire gil;
-      return (*callable)(t, arm_state_of(state)).cast<double>();
+      return (*callable)(t, state).cast<double>();
     };
   } else {
     throw InvalidInput("law", "law must be a flexarm.Plan, or a callable law(t, state) -> torque without kp and kd");
@@ -108,7 +89,7 @@ py::dict simulate_with(const ModalModel<double>& plant, const py::object& law, c
   const std::vector<double> sample_times = to_std_vector(times, "times");
   simulation::SimulationResult result = [&] {
     py::gil_scoped_release release;
-    return simulation::simulate(plant, torque_law, plant_state_of(start), sample_times, options);
+    return simulation::simulate(plant, torque_law, start, sample_times, options);
   }();
   torque_law = nullptr;  // releases the callable while the GIL is held
   return result_of(result, plant.modes());

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <sstream>
 
 #include "flexarm/error.hpp"
@@ -27,7 +26,7 @@ class Plant {
 
   int size() const noexcept { return 2 * (n_ + 1); }
 
-  const PlantState& unpack(const Eigen::Ref<const Eigen::VectorXd>& x) {
+  const ArmState<double>& unpack(const Eigen::Ref<const Eigen::VectorXd>& x) {
     scratch_.angle = x(0);
     scratch_.deflection = x.segment(1, n_);
     scratch_.angle_rate = x(n_ + 1);
@@ -92,14 +91,7 @@ class Plant {
     s.angle_rate = x(n + 1);
     s.deflection = x.segment(1, n);
     s.deflection_rate = x.tail(n);
-    s.clamped_angle = s.angle + model.input_gains().dot(s.deflection);  // eq. (4)
-    s.clamped_angle_rate = s.angle_rate + model.input_gains().dot(s.deflection_rate);
-    if (model.has_tip_gains()) {  // eq. (5)
-      s.tip_angle = s.angle + model.tip_gains().dot(s.deflection);
-      s.tip_angle_rate = s.angle_rate + model.tip_gains().dot(s.deflection_rate);
-    } else {
-      s.tip_angle = s.tip_angle_rate = std::numeric_limits<double>::quiet_NaN();
-    }
+    set_clamped_and_tip_angles(model, s);  // eqs. (4), (5)
     return s;
   }
 
@@ -110,11 +102,11 @@ class Plant {
   double inverse_inertia_;
   Eigen::VectorXd input_gains_;
   Eigen::ArrayXd stiffness_, damping_;
-  PlantState scratch_;
+  ArmState<double> scratch_;
   Eigen::VectorXd perturbed_, gradient_;
 };
 
-void validate(const ModalModel<double>& plant, const TorqueLaw& law, const PlantState& initial,
+void validate(const ModalModel<double>& plant, const TorqueLaw& law, const ArmState<double>& initial,
               const std::vector<double>& times, const SimulationOptions& options) {
   if (!law) throw InvalidInput("law", "law is empty: allowed a callable torque law");
   if (times.empty()) detail::throw_size("sample_times", 0, "at least 1 time");
@@ -154,7 +146,7 @@ void validate(const ModalModel<double>& plant, const TorqueLaw& law, const Plant
 
 }  // namespace
 
-SimulationResult simulate(const ModalModel<double>& plant, const TorqueLaw& law, const PlantState& initial,
+SimulationResult simulate(const ModalModel<double>& plant, const TorqueLaw& law, const ArmState<double>& initial,
                           const std::vector<double>& sample_times, const SimulationOptions& options) {
   validate(plant, law, initial, sample_times, options);
   const int n = plant.modes();
@@ -219,7 +211,6 @@ SimulationResult simulate(const ModalModel<double>& plant, const TorqueLaw& law,
 
   for (const auto& s : result.samples) result.saturated_samples += s.torque_saturated ? 1 : 0;
   result.statistics = integrator.stats();
-  result.steps = result.statistics.steps;
   result.warnings = integrator.warnings();
   return result;
 }

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <flexarm/arm_parameters.hpp>
+#include <flexarm/beam_modes.hpp>
 #include <flexarm/identification/excitation.hpp>
 #include <flexarm/modal_model.hpp>
 #include <flexarm/simulation/simulator.hpp>
@@ -43,7 +44,7 @@ struct Record {
 };
 
 /// The simulator's state from (theta, theta', delta, delta'): the one place the tests name its type.
-inline simulation::PlantState plant_state(const Eigen::VectorXd& x, int modes) {
+inline ArmState<double> plant_state(const Eigen::VectorXd& x, int modes) {
   return {x(0), x(1), x.segment(2, modes), x.tail(modes)};
 }
 
