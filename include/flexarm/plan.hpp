@@ -101,6 +101,13 @@ class Plan {
   /// The Chebyshev coefficients of every quantity (rows as kQuantities); piece p takes columns
   /// p (degree + 1) .. p (degree + 1) + degree, in its local u = 2 (t - t_p) / (t_(p+1) - t_p) - 1.
   const CoefficientTable& coefficients() const noexcept { return coefficients_; }
+  /// This plan in a caller's fixed-capacity plan table (flexarm/embedded/plan_table.hpp), rounded once to the
+  /// table's scalar: what a real-time thread or a microcontroller evaluates. Needs flexarm/embedded/from_plan.hpp
+  /// (flexarm.hpp includes it). No allocation. @throws InvalidInput when the plan exceeds the table's capacity.
+  template <class PlanTable>
+  void table(PlanTable& storage) const {
+    fill_plan_table(*this, storage);  // found by argument-dependent lookup in flexarm::embedded
+  }
 
   /// tau_d(t): one Clenshaw recurrence, zero outside [0, T] and for a non-finite t.
   Scalar torque(const Scalar& t) const noexcept {

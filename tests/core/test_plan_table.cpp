@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <flexarm/bang_coast_bang.hpp>
 #include <flexarm/embedded/from_plan.hpp>
 #include <flexarm/embedded/plan_table.hpp>
@@ -149,7 +150,10 @@ TEST_CASE("a double table evaluates the paper's plan as the Plan does", "[plan_t
 
 TEST_CASE("a float table is within 1e-5 of the double plan", "[plan_table]") {
   Table<float, 3, 1, 20> table{};
-  flexarm::embedded::fill_plan_table(paper_plan(), table);
+  paper_plan().table(table);  // the Plan's own spelling of fill_plan_table, which it must equal bit for bit
+  Table<float, 3, 1, 20> filled{};
+  flexarm::embedded::fill_plan_table(paper_plan(), filled);
+  CHECK(std::memcmp(&table, &filled, sizeof table) == 0);
   // Float eps 6e-8: each coefficient rounded once, then ~20 terms summed, growth ~degree: ~1e-6 of a quantity's
   // scale; 1e-5 leaves a factor of ten for the rounding of t and u. (The torque's scale is its peak, the clamped
   // angle's the move: the two numbers eq. (15) feeds on.)
