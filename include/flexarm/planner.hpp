@@ -110,6 +110,17 @@ struct ProfileShape {
   std::function<void(int piece, const Scalar& x, Vector& derivatives)> derivatives;
 };
 
+/// A plan given by its states instead of a design output, for torques whose states are not polynomial (the torque
+/// steps of a digital controller, torque_steps.hpp): `states(piece, t, out)` sets out.torque, torque_rate, angle,
+/// angle_rate, deflection and deflection_rate exactly at t in [t_piece, t_piece+1] [s]; the Plan derives the rest
+/// (eqs. (2)-(3), (6)/(14)) and tabulates each piece at `degree` + 1 Lobatto nodes.
+template <class Scalar = double, int Modes = Eigen::Dynamic>
+struct StateHistory {
+  std::vector<Scalar> breakpoints;  ///< 0 = t_0 < t_1 < ... < t_pieces = T [s]
+  int degree = 1;
+  std::function<void(int piece, const Scalar& t, PlanSample<Scalar, Modes>& out)> states;
+};
+
 /// What the joint PD law with feedforward (eq. (15)) reads from the plan at each control period.
 template <class Scalar = double>
 struct ControlReference {
@@ -232,10 +243,17 @@ class Plan {
       : model_(model), duration_(duration), degree_(profile.degree), robust_order_(robust_order),
         design_(design_output(model)) {
     tabulate(profile);
-    initial_ = boundary_state(Scalar(-1));
-    final_ = boundary_state(Scalar(1));
-    detail::check_end_states(model_, *this, initial, final_state);
-    peak_torque_ = find_peak_torque();
+    check_and_find_peak(initial, final_state);
+  }
+
+  /// The plan of a state history (StateHistory), under the same invariant; its robust_order() is 1.
+  /// @throws InvalidInput for a degree or breakpoints out of range; NumericalLimit as above.
+  Plan(const ModalModel<Scalar, Modes>& model, const StateHistory<Scalar, Modes>& history, const State& initial,
+       const State& final_state)
+      : model_(model), duration_(history.breakpoints.empty() ? Scalar(0) : history.breakpoints.back()),
+        degree_(history.degree), robust_order_(1), design_(design_output(model)) {
+    tabulate(history);
+    check_and_find_peak(initial, final_state);
   }
 
   const ModalModel<Scalar, Modes>& model() const noexcept { return model_; }
@@ -473,6 +491,57 @@ class Plan {
       coefficients_.middleCols(piece * (nodes + 1), nodes + 1) =
           detail::chebyshev_from_lobatto<Scalar, kQuantities>(values);
     }
+    finish_table(profile.symmetric && piece_count == 1 && !model_.is_damped());
+  }
+
+  /// Samples the history's states at each piece's Lobatto nodes, the accelerations from eqs. (2)-(3) and the
+  /// design output from eq. (6) / (14).
+  void tabulate(const StateHistory<Scalar, Modes>& history) {
+    const int n = model_.modes();
+    const std::size_t piece_count = history.breakpoints.size() - 1;
+    detail::require(history.degree >= 1 && history.degree < kMaxCoefficients, "degree", history.degree,
+                    "1 to " + std::to_string(kMaxCoefficients - 1));
+    detail::require(history.breakpoints.size() >= 2 && history.breakpoints.front() == 0, "breakpoints",
+                    history.breakpoints.empty() ? Scalar(0) : history.breakpoints.front(), "from 0, two or more");
+    for (std::size_t k = 1; k <= piece_count; ++k)
+      detail::require(history.breakpoints[k] > history.breakpoints[k - 1], "breakpoints[" + std::to_string(k + 1) + "]",
+                      history.breakpoints[k], "strictly increasing");
+    breakpoints_ = history.breakpoints;
+    const auto& omega = model_.frequencies();
+    const Vector stiffness = omega.cwiseProduct(omega), friction = 2 * model_.damping().cwiseProduct(omega);
+    coefficients_.resize(7 + 3 * n, static_cast<Eigen::Index>(piece_count) * (degree_ + 1));
+    Eigen::Matrix<Scalar, kQuantities, Eigen::Dynamic> values(7 + 3 * n, degree_ + 1);
+    Sample s = make_sample();
+    for (std::size_t piece = 0; piece < piece_count; ++piece) {
+      const Scalar left = breakpoints_[piece], width = breakpoints_[piece + 1] - left;
+      for (int j = 0; j <= degree_; ++j) {
+        history.states(static_cast<int>(piece), left + width * detail::lobatto_node<Scalar>(j, degree_), s);
+        s.angle_acceleration = s.torque / model_.total_inertia();                                    // eq. (2)
+        s.deflection_acceleration = model_.input_gains() * s.torque - friction.cwiseProduct(s.deflection_rate) -
+                                    stiffness.cwiseProduct(s.deflection);                            // eq. (3)
+        auto column = values.col(j);
+        column(row_torque()) = s.torque;
+        column(row_torque_rate(n)) = s.torque_rate;
+        column(row_output()) = design_.output(s.angle, s.deflection, s.angle_rate, s.deflection_rate);
+        column(row_output_rate(n)) =
+            design_.output(s.angle_rate, s.deflection_rate, s.angle_acceleration, s.deflection_acceleration);
+        column(row_angle()) = s.angle;
+        column(row_angle_rate(n)) = s.angle_rate;
+        column(row_angle_acceleration()) = s.angle_acceleration;
+        column.segment(row_deflection(0), n) = s.deflection;
+        column.segment(row_deflection_rate(n, 0), n) = s.deflection_rate;
+        column.segment(row_deflection_acceleration(n, 0), n) = s.deflection_acceleration;
+      }
+      coefficients_.middleCols(static_cast<Eigen::Index>(piece) * (degree_ + 1), degree_ + 1) =
+          detail::chebyshev_from_lobatto<Scalar, kQuantities>(values);
+    }
+    finish_table(false);
+  }
+
+  /// The checks and tables every plan shares once its coefficients are in place.
+  void finish_table(bool parity) {
+    const int n = model_.modes();
+    const Scalar T = duration_;
     // A sample sums at most sum |c_k| per row (|T_k(u)| <= 1), Clenshaw's recurrence up to (degree + 1) times
     // that: the bound must be finite too, or a sample could overflow although every coefficient is finite.
     if (!coefficients_.allFinite() ||
@@ -480,7 +549,7 @@ class Plan {
       throw NumericalLimit("the plan overflows the scalar type (duration = " + detail::format_value(T) +
                            " s, degree = " + std::to_string(degree_) +
                            "): choose a longer duration, a lower degree or fewer modes");
-    parity_split_ = profile.symmetric && piece_count == 1 && !model_.is_damped();
+    parity_split_ = parity;
     if (parity_split_) split_by_parity(n);
     torque_coefficients_ = coefficients_.row(row_torque()).transpose();
     // theta_c = theta + sum phi_i'(0) delta_i (eq. (4)) is linear, so its coefficients are the same combination.
@@ -559,6 +628,13 @@ class Plan {
     return 2 * (t - left) / (right - left) - 1;
   }
 
+  void check_and_find_peak(const State& initial, const State& final_state) {
+    initial_ = boundary_state(Scalar(-1));
+    final_ = boundary_state(Scalar(1));
+    detail::check_end_states(model_, *this, initial, final_state);
+    peak_torque_ = find_peak_torque();
+  }
+
   State boundary_state(const Scalar& u) const {
     Sample sample = make_sample();
     evaluate(u < 0 ? Scalar(0) : duration_, sample);
@@ -586,6 +662,7 @@ class Plan {
         return boost::math::chebyshev_clenshaw_recurrence(rate_table, static_cast<std::size_t>(width), u);
       };
       peak = std::max({peak, abs(torque_at(Scalar(-1))), abs(torque_at(Scalar(1)))});
+      if (rate.segment(piece * width, width).isZero(0)) continue;  // a torque step: constant over its piece
       const int intervals = 8 * degree_ + 64;
       Scalar u_left(-1), rate_left = rate_at(u_left);
       for (int k = 1; k <= intervals; ++k) {
