@@ -74,6 +74,45 @@ static void robust_minimum_time_search(benchmark::State& state) {
 }
 BENCHMARK(robust_minimum_time_search)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(1);
 
+// The steps family (1 kHz: 2000 steps at T = 2 s), its feasibility-form LP beside the dense formulation of the same
+// LP (minimum_peak_piecewise_constant: 2 inequality rows a step).
+static void steps_minimum_peak(benchmark::State& state) {
+  optimization::MinimumPeakOptions options;
+  options.torque_family = optimization::TorqueFamily::steps;
+  options.control_rate = 1000;
+  for (auto _ : state) benchmark::DoNotOptimize(optimization::minimum_peak_plan(model(3), kMove, options));
+}
+BENCHMARK(steps_minimum_peak)->Unit(benchmark::kMillisecond);
+
+static void dense_piecewise_constant_lp_2000(benchmark::State& state) {
+  for (auto _ : state)
+    benchmark::DoNotOptimize(optimization::minimum_peak_piecewise_constant(model(3), kMove, 2000));
+}
+BENCHMARK(dense_piecewise_constant_lp_2000)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+static void steps_minimum_time(benchmark::State& state) {
+  optimization::MinimumTimeOptions options;
+  options.torque_limit = 1;
+  options.torque_family = optimization::TorqueFamily::steps;
+  options.control_rate = 1000;
+  for (auto _ : state) benchmark::DoNotOptimize(optimization::minimum_time_plan(model(3), kAngles, options));
+}
+BENCHMARK(steps_minimum_time)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+static void steps_robust_minimum_time(benchmark::State& state) {
+  // +-15 %, V = 5 % of the unshaped bang-bang's envelope, at the rate given [Hz].
+  optimization::MinimumTimeOptions options;
+  options.torque_limit = 1;
+  options.torque_family = optimization::TorqueFamily::steps;
+  options.control_rate = static_cast<double>(state.range(0));
+  optimization::RobustnessBand band;
+  band.band = 0.15;
+  band.fraction = 0.05;
+  options.robustness = band;
+  for (auto _ : state) benchmark::DoNotOptimize(optimization::minimum_time_plan(model(3), kAngles, options));
+}
+BENCHMARK(steps_robust_minimum_time)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1);
+
 static void compare_methods_all(benchmark::State& state) {
   optimization::CompareOptions options;
   options.torque_limit = 1.0;

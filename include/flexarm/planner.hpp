@@ -544,8 +544,9 @@ class Plan {
     const Scalar T = duration_;
     // A sample sums at most sum |c_k| per row (|T_k(u)| <= 1), Clenshaw's recurrence up to (degree + 1) times
     // that: the bound must be finite too, or a sample could overflow although every coefficient is finite.
-    if (!coefficients_.allFinite() ||
-        !(coefficients_.cwiseAbs().rowwise().sum() * Scalar(2 * (degree_ + 1))).allFinite())
+    const Eigen::Matrix<Scalar, Eigen::Dynamic, 1> sample_bound =
+        coefficients_.cwiseAbs().rowwise().sum() * Scalar(2 * (degree_ + 1));
+    if (!coefficients_.allFinite() || !sample_bound.allFinite())
       throw NumericalLimit("the plan overflows the scalar type (duration = " + detail::format_value(T) +
                            " s, degree = " + std::to_string(degree_) +
                            "): choose a longer duration, a lower degree or fewer modes");

@@ -5,15 +5,11 @@
 #include <cmath>
 #include <vector>
 
+#include "sparse_lp.hpp"
+
 namespace flexarm::optimization {
 
-namespace {
-double clp_bound(double value) {
-  if (value == kUnbounded) return COIN_DBL_MAX;
-  if (value == -kUnbounded) return -COIN_DBL_MAX;
-  return value;
-}
-}  // namespace
+using internal::clp_bound;
 
 LpSolution solve(const LinearProgram& program) {
   const Eigen::Index columns = program.objective.size(), row_count = program.rows.rows();
@@ -53,13 +49,7 @@ LpSolution solve(const LinearProgram& program) {
   simplex.dual();
   LpSolution solution;
   solution.iterations = simplex.numberIterations();
-  switch (simplex.status()) {
-    case 0: solution.status = LpStatus::optimal; solution.message = "optimal"; break;
-    case 1: solution.status = LpStatus::infeasible; solution.message = "primal infeasible"; break;
-    case 2: solution.status = LpStatus::unbounded; solution.message = "dual infeasible (unbounded)"; break;
-    case 3: solution.status = LpStatus::failed; solution.message = "stopped on iterations or time"; break;
-    default: solution.status = LpStatus::failed; solution.message = "stopped on errors"; break;
-  }
+  internal::set_status(simplex.status(), solution);
   if (solution.status == LpStatus::optimal) {
     solution.x = Eigen::Map<const Eigen::VectorXd>(simplex.primalColumnSolution(), columns);
     solution.objective = simplex.objectiveValue();

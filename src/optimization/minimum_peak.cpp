@@ -9,6 +9,7 @@
 
 #include "flexarm/optimization/linear_program.hpp"
 #include "spline_problem.hpp"
+#include "steps_plans.hpp"
 #include "validation.hpp"
 
 namespace flexarm::optimization {
@@ -282,7 +283,7 @@ MinimumPeakResult result_from(const ModalModel<double>& model, const RestToRest<
   const double scale = model.total_inertia() * std::abs(travel) / (move.duration * move.duration);  // tau / tau~
   Plan<double> plan = plan_from(model, move, optimum.controls, size.degree, family);
   MinimumPeakResult result{plan, plan.peak_torque(), scale * optimum.bound, 4 * scale, optimum.solves,
-                           optimum.grid_points};
+                           optimum.grid_points, 0.0, {}};
   return result;
 }
 
@@ -302,13 +303,20 @@ std::vector<double> unshaped_bang_bang_tolerance(const ModalModel<double>& model
 }
 
 MinimumPeakResult minimum_peak_plan(const ModalModel<double>& model, const RestToRest<double>& move,
-                                    const MinimumPeakOptions& options) {
+                                    const MinimumPeakOptions& requested) {
   detail::validate_move(model, move);
-  internal::validate_limit(options.rate_limit, "rate_limit", "N m/s");
-  internal::validate_limit(options.torque_limit, "torque_limit", "N m");
-  if (options.robustness) internal::validate_band(*options.robustness, model.modes());
-  const internal::FamilySize size = internal::resolve_family(options.family, model.modes());
+  internal::validate_limit(requested.rate_limit, "rate_limit", "N m/s");
+  internal::validate_limit(requested.torque_limit, "torque_limit", "N m");
   const double travel = move.final_angle - move.initial_angle;
+  const double floor = 4 * model.total_inertia() * std::abs(travel) / (move.duration * move.duration);
+  MinimumPeakOptions options = requested;
+  if (options.robustness)
+    options.robustness = internal::resolve_band(*options.robustness, model, travel == 0 ? 1.0 : floor);
+  if (options.torque_family == TorqueFamily::steps) {
+    internal::validate_control_rate(options.control_rate, model);
+    return internal::minimum_peak_steps(model, move, options);
+  }
+  const internal::FamilySize size = internal::resolve_family(options.family, model.modes());
   if (travel == 0) {
     internal::NormalisedOptimum still;
     still.feasible = true;
@@ -340,6 +348,8 @@ MinimumPeakResult minimum_peak_plan(const ModalModel<double>& model, const RestT
                            T);
   }
   MinimumPeakResult result = internal::result_from(model, move, optimum, options.family);
+  result.reference_torque = floor;
+  result.residuals = internal::plan_residuals(model, result.plan, floor);
   if (options.torque_limit && result.peak > *options.torque_limit) {
     const auto T = smallest();
     throw InfeasibleLimits("torque_limit = " + detail::format_value(*options.torque_limit) +

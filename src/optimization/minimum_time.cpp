@@ -7,12 +7,14 @@
 #include "flexarm/optimization/linear_program.hpp"
 #include "flexarm/optimization/minimum_peak.hpp"
 #include "spline_problem.hpp"
+#include "steps_plans.hpp"
 #include "validation.hpp"
 
 namespace flexarm::optimization {
 
 MinimumTimeResult minimum_time_plan(const ModalModel<double>& model, const RestToRestAngles& move,
-                                    const MinimumTimeOptions& options) {
+                                    const MinimumTimeOptions& requested) {
+  MinimumTimeOptions options = requested;
   detail::require(std::isfinite(options.torque_limit) && options.torque_limit > 0, "torque_limit",
                   options.torque_limit, "a finite value > 0 [N m]");
   internal::validate_angles(model, move);
@@ -20,7 +22,12 @@ MinimumTimeResult minimum_time_plan(const ModalModel<double>& model, const RestT
                       options.relative_tolerance < 0.5,
                   "relative_tolerance", options.relative_tolerance, "1e-9 to 0.5");
   internal::validate_limit(options.rate_limit, "rate_limit", "N m/s");
-  if (options.robustness) internal::validate_band(*options.robustness, model.modes());
+  if (options.robustness)
+    options.robustness = internal::resolve_band(*options.robustness, model, options.torque_limit);
+  if (options.torque_family == TorqueFamily::steps) {
+    internal::validate_control_rate(options.control_rate, model);
+    return internal::minimum_time_steps(model, move, options);
+  }
   internal::resolve_family(options.family, model.modes());
   const double travel = move.travel();
   const double J = model.total_inertia();
@@ -85,8 +92,11 @@ MinimumTimeResult minimum_time_plan(const ModalModel<double>& model, const RestT
     else
       low = middle;
   }
-  return MinimumTimeResult{internal::result_from(model, move.with_duration(best_T), *best, options.family), best_T,
+  MinimumTimeResult result{internal::result_from(model, move.with_duration(best_T), *best, options.family), best_T,
                            low, rigid, lp_solves};
+  result.best.reference_torque = options.torque_limit;
+  result.best.residuals = internal::plan_residuals(model, result.best.plan, options.torque_limit);
+  return result;
 }
 
 }  // namespace flexarm::optimization

@@ -41,6 +41,28 @@ void validate_band(const RobustnessBand& band, int modes) {
                     "robustness.tolerance[" + std::to_string(i + 1) + "]", band.tolerance[i], "a finite value > 0");
 }
 
+RobustnessBand resolve_band(const RobustnessBand& band, const ModalModel<double>& model, double reference_torque) {
+  RobustnessBand resolved = band;
+  if (band.tolerance.empty() && band.fraction != 0) {
+    detail::require(std::isfinite(band.band) && band.band > 0 && band.band <= 0.5, "robustness.band", band.band,
+                    "a relative frequency error in (0, 0.5]");
+    detail::require(std::isfinite(band.fraction) && band.fraction > 0 && band.fraction < 1, "robustness.fraction",
+                    band.fraction, "a fraction of the unshaped bang-bang's residual in (0, 1)");
+    resolved.tolerance = unshaped_bang_bang_tolerance(model, reference_torque, band.fraction);
+  }
+  validate_band(resolved, model.modes());
+  return resolved;
+}
+
+void validate_control_rate(double rate, const ModalModel<double>& model) {
+  constexpr double kTwoPi = 2 * 3.141592653589793;
+  const double omega = model.frequencies()(model.modes() - 1);
+  const double lowest = 4 * omega / kTwoPi;  // 4 samples a period of the highest mode
+  detail::require(std::isfinite(rate) && rate >= lowest, "control_rate", rate,
+                  "at least " + detail::format_value(lowest) + " Hz (4 samples a period of the highest planned mode, " +
+                      detail::format_value(omega / kTwoPi) + " Hz) [Hz]");
+}
+
 void validate_limit(const std::optional<double>& limit, const std::string& field, const std::string& unit) {
   if (limit)
     detail::require(std::isfinite(*limit) && *limit > 0, field, *limit, "a finite value > 0 [" + unit + "]");

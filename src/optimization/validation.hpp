@@ -21,6 +21,14 @@ FamilySize resolve_family(const ProfileFamily& family, int modes);
 /// @throws InvalidInput for a band, sample count, polygon or tolerance out of range.
 void validate_band(const RobustnessBand& band, int modes);
 
+/// The band with its tolerances resolved: the fraction form (RobustnessBand::fraction, B in (0, 0.5], V in (0, 1))
+/// as V x the unshaped envelope under reference_torque; then validate_band().
+/// @throws InvalidInput for a band, fraction or tolerance out of range.
+RobustnessBand resolve_band(const RobustnessBand& band, const ModalModel<double>& model, double reference_torque);
+
+/// A control rate for the steps family: finite, > 0, and at least 4 samples a period of the highest mode.
+void validate_control_rate(double rate, const ModalModel<double>& model);
+
 /// An optional limit, when given, is finite and > 0 (`unit`: its unit, as "N m").
 void validate_limit(const std::optional<double>& limit, const std::string& field, const std::string& unit);
 

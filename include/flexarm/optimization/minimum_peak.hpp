@@ -45,6 +45,10 @@ struct RobustnessBand {
   int samples = 9;
   /// Per mode, in the units of the modal coordinate delta_i (see unshaped_bang_bang_tolerance()).
   std::vector<double> tolerance;
+  /// When `tolerance` is empty: V in (0, 1), the tolerance as V x the unshaped rigid bang-bang's envelope
+  /// 4 tau_ref |phi_i'(0)| / omega_i^2 (tau_ref: tau_max for minimum time, the rigid floor 4 J |dtheta| / T^2 for
+  /// minimum peak), with the band B in (0, 0.5].
+  double fraction = 0;
   /// Sides of the inscribed polygon that bounds each complex amplitude (>= 4); its circumradius is the tolerance.
   int polygon = 12;
 };
@@ -69,8 +73,26 @@ struct ProfileFamily {
 /// The breakpoints of the family's knots.
 std::vector<double> family_breakpoints(const ProfileFamily& family);
 
+/// The families an optimum is sought in.
+enum class TorqueFamily {
+  smooth,  ///< a clamped B-spline design output (ProfileFamily): torque and torque rate continuous
+  steps    ///< the torque held over each period of the control rate (zero-order hold, torque_steps.hpp)
+};
+
+/// The residual an optimal plan leaves when every plant frequency is off by `error` (relative), worst mode, as a
+/// percentage of the unshaped rigid bang-bang's envelope 4 tau_ref |phi_i'(0)| / omega_i^2 (compare.hpp).
+struct FrequencyResidual {
+  double error = 0;
+  double percent = 0;
+};
+
+/// The frequency errors every optimal result reports: -20, -10, -5, +5, +10, +20 %.
+const std::vector<double>& reported_frequency_errors();
+
 struct MinimumPeakOptions {
-  ProfileFamily family;
+  TorqueFamily torque_family = TorqueFamily::smooth;
+  double control_rate = 1000;  ///< steps family: the control rate [Hz]; T must be a whole number of periods
+  ProfileFamily family;        ///< smooth family: the spline and its LP grid
   std::optional<double> rate_limit;          ///< |d tau_d / dt| <= rate_limit [N m / s]
   std::optional<double> torque_limit;        ///< when given: throw InfeasibleLimits if the optimum exceeds it
   std::optional<RobustnessBand> robustness;  ///< specified-insensitivity constraints
@@ -82,7 +104,9 @@ struct MinimumPeakResult {
   double lp_bound = 0;      ///< the LP's peak on its (refined) grid [N m]: <= peak
   double rigid_floor = 0;   ///< 4 J |theta_f - theta_i| / T^2
   int lp_solves = 0;
-  int grid_points = 0;      ///< torque constraint points in the last LP
+  int grid_points = 0;      ///< torque constraint points in the last LP (steps family: the steps)
+  double reference_torque = 0;  ///< tau_ref of the residuals [N m]
+  std::vector<FrequencyResidual> residuals;  ///< at reported_frequency_errors()
 };
 
 /// Limits no move of the requested kind can meet.
@@ -97,7 +121,8 @@ class InfeasibleLimits : public std::runtime_error {
   std::optional<double> smallest_feasible_duration_;
 };
 
-/// The rest-to-rest plan of duration move.duration with the lowest peak torque in the spline family.
+/// The rest-to-rest plan of duration move.duration with the lowest peak torque in the chosen family: the smooth
+/// spline family, or the steps family (the exact optimum for a controller at control_rate).
 /// @throws flexarm::InvalidInput for a bad move, family or limit; InfeasibleLimits when the rate limit, the
 ///         robustness band or the torque limit cannot be met (with the smallest feasible T for a torque/rate
 ///         limit); LpError when CLP fails.
@@ -118,6 +143,8 @@ PiecewiseConstantOptimum minimum_peak_piecewise_constant(const ModalModel<double
 
 struct MinimumTimeOptions {
   double torque_limit = 1;            ///< tau_max [N m], > 0
+  TorqueFamily torque_family = TorqueFamily::smooth;
+  double control_rate = 1000;         ///< steps family: the control rate [Hz]; T is a whole number of periods
   std::optional<double> rate_limit;   ///< [N m / s]
   std::optional<RobustnessBand> robustness;
   ProfileFamily family;
@@ -134,7 +161,7 @@ struct MinimumTimeResult {
 };
 
 /// The shortest rest-to-rest move under |tau_d| <= tau_max (and the optional rate limit and robustness band),
-/// in the spline family, to relative_tolerance on T.
+/// in the smooth family to relative_tolerance on T, or in the steps family exactly (the fewest control periods).
 /// @throws flexarm::InvalidInput for tau_max <= 0, equal angles or other bad input; InfeasibleLimits when no T up
 ///         to `longest` meets the limits (e.g. an unmeetable band or tolerance); LpError when CLP fails.
 MinimumTimeResult minimum_time_plan(const ModalModel<double>& model, const RestToRestAngles& move,

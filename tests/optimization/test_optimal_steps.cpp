@@ -1,0 +1,132 @@
+// The steps family (the torque of a digital controller, held over each control period): its LP in feasibility form
+// against the dense piecewise-constant LP (an independent formulation of the same problem), its minimum time proved
+// minimal by that LP one period shorter, its robust plans checked over the whole band on a grid finer than the LP's
+// scan, and the errors for rates and durations it cannot serve.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <flexarm/flexarm.hpp>
+#include <flexarm/optimization/minimum_peak.hpp>
+#include <flexarm/residual_vibration.hpp>
+
+#include "paper_model.hpp"
+
+using namespace flexarm;
+using namespace flexarm::optimization;
+
+namespace {
+using flexarm::testing::paper_model;
+const double kFinal = flexarm::testing::kQuarterTurn;
+
+/// The worst residual over e in [-band, band] (all modes off by e), on `points` frequencies per mode, as a fraction
+/// of the unshaped envelope 4 tau_ref |phi_i'(0)| / omega_i^2: Duhamel's integral of the plan's own torque
+/// (residual_vibration.hpp), not the LP's spectrum.
+double worst_in_band(const Plan<double>& plan, double band, double reference, int points) {
+  const auto& model = plan.model();
+  const DuhamelQuadrature rule(plan.duration(), plan.breakpoints(), 400);
+  const Eigen::VectorXd torque = rule.sample([&plan](double t) { return plan.torque(t); });
+  double worst = 0;
+  for (int i = 0; i < model.modes(); ++i) {
+    const double nominal = model.frequencies()(i), gain = model.input_gains()(i);
+    const double envelope = 4 * reference * std::abs(gain) / (nominal * nominal);
+    for (int j = 0; j <= points; ++j) {
+      const double omega = nominal * (1 + band * (2.0 * j / points - 1));
+      worst = std::max(worst, residual_amplitude(rule.spectrum(torque, omega), omega, gain) / envelope);
+    }
+  }
+  return worst;
+}
+}  // namespace
+
+TEST_CASE("steps family, minimum peak: the dense piecewise-constant LP's optimum at the same rate",
+          "[optimization][steps]") {
+  const RestToRest<double> move{0, kFinal, 2.0};
+  MinimumPeakOptions options;
+  options.torque_family = TorqueFamily::steps;
+  options.control_rate = 1000;  // 2000 steps
+  const MinimumPeakResult best = minimum_peak_plan(paper_model(), move, options);
+  const PiecewiseConstantOptimum dense = minimum_peak_piecewise_constant(paper_model(), move, 2000);
+  WARN("steps minimum peak " << best.peak << " N m, dense LP " << dense.peak << " N m, rigid floor "
+                             << best.rigid_floor << " N m");
+  // The same LP in two formulations: equal to CLP's tolerances; the brief's 0.3 % is far looser.
+  CHECK(best.peak == Approx(dense.peak).epsilon(1e-6));
+  CHECK(best.peak <= 1.003 * dense.peak);
+  CHECK(best.plan.pieces() == 2000);
+  CHECK(best.peak >= best.rigid_floor);
+  // Passed the Plan's end check; and the residual report at the six frequency errors.
+  CHECK(best.plan.final_state().angle == Approx(kFinal).epsilon(1e-12));
+  REQUIRE(best.residuals.size() == reported_frequency_errors().size());
+  CHECK(best.reference_torque == Approx(best.rigid_floor).epsilon(1e-14));
+  CHECK(best.residuals[3].error == 0.05);
+}
+
+TEST_CASE("steps family, minimum time under 1 N m: one control period shorter is infeasible",
+          "[optimization][steps]") {
+  MinimumTimeOptions options;
+  options.torque_limit = 1;
+  options.torque_family = TorqueFamily::steps;
+  options.control_rate = 1000;
+  const MinimumTimeResult result = minimum_time_plan(paper_model(), {0, kFinal}, options);
+  WARN("steps minimum time " << result.duration << " s (rigid " << result.rigid_time << " s), " << result.lp_solves
+                             << " LPs");
+  CHECK(result.best.peak <= 1.0);
+  CHECK(result.duration > result.rigid_time);
+  CHECK(result.best.plan.duration() == Approx(result.duration).epsilon(1e-14));
+  // The dense LP one period shorter (an independent formulation) needs more than tau_max: the time is minimal for
+  // this controller (a zero torque appended keeps a move rest-to-rest, so no shorter count can do better).
+  const int steps = static_cast<int>(std::lround(result.duration * 1000));
+  const auto shorter = minimum_peak_piecewise_constant(paper_model(), {0, kFinal, (steps - 1) / 1000.0}, steps - 1);
+  CHECK(shorter.peak > 1.0);
+  CHECK(result.best.reference_torque == 1.0);
+}
+
+TEST_CASE("steps family, robust: every mode within V over the whole band", "[optimization][steps][robust]") {
+  RobustnessBand band;
+  band.band = 0.15;
+  band.fraction = 0.05;
+  SECTION("minimum peak at T = 2 s, 250 Hz") {
+    MinimumPeakOptions options;
+    options.torque_family = TorqueFamily::steps;
+    options.control_rate = 250;
+    options.robustness = band;
+    const MinimumPeakResult best = minimum_peak_plan(paper_model(), {0, kFinal, 2.0}, options);
+    // The LP scans 0.05 rad of phase over the move; here 2000 points a band (0.006 rad for the first mode).
+    const double worst = worst_in_band(best.plan, band.band, best.reference_torque, 2000);
+    WARN("robust steps minimum peak " << best.peak << " N m, worst in band " << worst);
+    CHECK(worst <= 0.05 * (1 + 1e-6));
+    CHECK(best.residuals[2].percent <= 5 * (1 + 1e-6));  // -5 % and +5 % lie in the band
+    CHECK(best.residuals[3].percent <= 5 * (1 + 1e-6));
+  }
+  SECTION("minimum time under 1 N m, 200 Hz") {
+    MinimumTimeOptions options;
+    options.torque_limit = 1;
+    options.torque_family = TorqueFamily::steps;
+    options.control_rate = 200;
+    options.robustness = band;
+    const MinimumTimeResult result = minimum_time_plan(paper_model(), {0, kFinal}, options);
+    const double worst = worst_in_band(result.best.plan, band.band, 1.0, 2000);
+    WARN("robust steps minimum time " << result.duration << " s, worst in band " << worst << ", " << result.lp_solves
+                                      << " LPs");
+    CHECK(worst <= 0.05 * (1 + 1e-6));
+    CHECK(result.best.peak <= 1.0);
+    // Shorter than the smooth family's robust minimum time (1.8197 s, docs/optimization.md).
+    CHECK(result.duration < 1.8);
+  }
+}
+
+TEST_CASE("steps family: rates and durations it cannot serve", "[optimization][steps][errors]") {
+  using Catch::Matchers::Contains;
+  MinimumPeakOptions options;
+  options.torque_family = TorqueFamily::steps;
+  options.control_rate = 80;  // 3.5 samples a period of the third mode (22.9 Hz)
+  CHECK_THROWS_WITH(minimum_peak_plan(paper_model(), {0, kFinal, 2.0}, options),
+                    Contains("control_rate = 80 is invalid") && Contains("4 samples a period of the highest"));
+  options.control_rate = 1000;
+  CHECK_THROWS_WITH(minimum_peak_plan(paper_model(), {0, kFinal, 2.0005}, options),
+                    Contains("a whole number of control periods at 1000 Hz"));
+  options.robustness = RobustnessBand{};
+  options.robustness->fraction = 0.05;
+  options.robustness->band = 0.6;
+  CHECK_THROWS_WITH(minimum_peak_plan(paper_model(), {0, kFinal, 2.0}, options),
+                    Contains("robustness.band = 0.6 is invalid: allowed a relative frequency error in (0, 0.5]"));
+}
