@@ -26,6 +26,8 @@
 #include "flexarm/residual_vibration.hpp"
 #include "flexarm/rest_to_rest.hpp"
 #include "flexarm/spline_profile.hpp"
+#include "flexarm/state_history.hpp"
 #include "flexarm/state_to_state.hpp"
+#include "flexarm/torque_steps.hpp"
 #include "flexarm/torque_response.hpp"
 #include "flexarm/try_plan.hpp"
