@@ -62,7 +62,7 @@ static void minimum_time_search(benchmark::State& state) {
 BENCHMARK(minimum_time_search)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 static void robust_minimum_time_search(benchmark::State& state) {
-  // The README's robust minimum time: +-15 % band, 5 % of the unshaped bang-bang's residual, 32 intervals (as in
+  // docs/optimization.md's robust minimum time: +-15 % band, 5 % of the unshaped bang-bang's residual, 32 intervals (as in
   // the tests).
   optimization::MinimumTimeOptions options;
   options.torque_limit = static_cast<double>(state.range(0));

@@ -178,7 +178,7 @@ class BangCoastBangProfile {
 /// rigid bang-bang torque +-4 J (theta_f - theta_i) / T^2 instead of the polynomial's late, high peak.
 /// @throws InvalidInput for a bad duration, angle, robust order, transition, coast or smoothness
 ///         (smoothness below 2 m n_e would make the torque jump); NumericalLimit when the plan overflows or
-///         misses the rest states (README, Numerical limits).
+///         misses the rest states (docs/accuracy.md, Numerical limits).
 template <class Scalar, int Modes>
 Plan<Scalar, Modes> plan_bang_coast_bang(const ModalModel<Scalar, Modes>& model, const RestToRest<Scalar>& move,
                                          const BangCoastBangOptions& options = {}) {

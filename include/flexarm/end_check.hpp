@@ -84,7 +84,7 @@ Scalar state_distance(const ModalModel<Scalar, Modes>& model, const ArmState<Sca
 /// move, and when a state-to-state T is long the boundary derivatives (omega_i T)^k of eq. (10) make y_d huge: either
 /// way the end values (where the arm must be as asked) drown in rounding, in the tabulated states or in the torque.
 /// Refuse a plan whose states start or end, or whose torque (integrated exactly from the initial state) ends, more
-/// than 1e-6 of the move from the states asked for (README, Numerical limits).
+/// than 1e-6 of the move from the states asked for (docs/accuracy.md, Numerical limits).
 /// Called by the Plan constructor, so that no plan escapes it.
 template <class PlanType, class Scalar, int Modes>
 void check_end_states(const ModalModel<Scalar, Modes>& model, const PlanType& plan,

@@ -16,7 +16,7 @@ namespace flexarm {
 
 /// The paper's rest-to-rest plan: y_d(t) = theta_i + (theta_f - theta_i) s(t / T) with the symmetric polynomial s.
 /// @throws InvalidInput for a bad duration, angle, degree or robust order; NumericalLimit when the plan overflows or
-///         its states or its torque miss the rest states by more than 1e-6 of the move (README, Numerical limits).
+///         its states or its torque miss the rest states by more than 1e-6 of the move (docs/accuracy.md, Numerical limits).
 template <class Scalar, int Modes>
 Plan<Scalar, Modes> plan_rest_to_rest(const ModalModel<Scalar, Modes>& model, const RestToRest<Scalar>& move,
                                       const ProfileOptions& options = {}) {

@@ -1,4 +1,4 @@
-// flexarm's profiles against the input-shaping baselines on one arm and one move (README, flexarm against input
+// flexarm's profiles against the input-shaping baselines on one arm and one move (docs/optimization.md, flexarm against input
 // shaping).
 #include "flexarm/optimization/compare.hpp"
 

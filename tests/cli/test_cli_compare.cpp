@@ -52,14 +52,14 @@ TEST_CASE("compare: usage errors on one line, exit 2") {
 }
 #endif
 
-TEST_CASE("plan --profile bang-coast-bang: the README's peak, and its flags checked") {
+TEST_CASE("plan --profile bang-coast-bang: docs/optimization.md's peak, and its flags checked") {
   const auto result = run({"plan", "--profile", "bang-coast-bang", "--format", "json", "--rate", "100"});
   REQUIRE(result.status == 0);
   const auto json = nlohmann::json::parse(result.out);
-  CHECK(json.at("plan").at("peak_torque").get<double>() == Approx(0.776).epsilon(1e-3));  // README: 0.776 N m
+  CHECK(json.at("plan").at("peak_torque").get<double>() == Approx(0.776).epsilon(1e-3));  // docs/optimization.md: 0.776 N m
   const auto wider = nlohmann::json::parse(
       run({"plan", "--profile", "bang-coast-bang", "--transition", "0.15", "--format", "json", "--rate", "100"}).out);
-  CHECK(wider.at("plan").at("peak_torque").get<double>() == Approx(0.873).epsilon(1e-3));  // README: 0.873 N m
+  CHECK(wider.at("plan").at("peak_torque").get<double>() == Approx(0.873).epsilon(1e-3));  // docs/optimization.md: 0.873 N m
   const auto bad = run({"plan", "--profile", "bang-coast-bang", "--transition", "0.5"});
   CHECK(bad.status == 2);
   CHECK_THAT(bad.err, Catch::Matchers::Contains("transition") && Catch::Matchers::Contains("--transition"));

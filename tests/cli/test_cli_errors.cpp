@@ -238,7 +238,7 @@ TEST_CASE("a failure after the work leaves an existing output untouched: gnuplot
   CHECK(std::system(("test $(ls -A " + cli_test::shell_quoted(folder) + " | wc -l) -eq 2").c_str()) == 0);
 }
 
-TEST_CASE("the rest of the README's bad-input table: state-to-state, simulate and numerical limits") {
+TEST_CASE("the rest of docs/errors.md's bad-input table: state-to-state, simulate and numerical limits") {
   const std::string folder = cli_test::scratch_folder("table");
   const std::vector<BadCase> usage = {
       {{"plan", "--to", "nan"}, 2, {"--to must be a finite angle"}},
@@ -271,7 +271,7 @@ TEST_CASE("the rest of the README's bad-input table: state-to-state, simulate an
        {"figures needs a physical arm"}},
   };
   for (const auto& bad : usage) check_bad(bad, folder, bad.args[0] != "figures" && bad.args[0] != "modes");
-  // Where double cannot carry the computation (README, Numerical limits): exit 1, no output.
+  // Where double cannot carry the computation (docs/accuracy.md, Numerical limits): exit 1, no output.
   std::vector<BadCase> limits = {
       {{"plan", "--time", "1e-40"}, 1, {"the plan overflows", "duration = 1e-40"}},
       {{"plan", "--time", "1e-3"}, 1, {"cannot be computed accurately", "duration = 0.001", "from the state asked for"}},

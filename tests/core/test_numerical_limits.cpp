@@ -1,6 +1,6 @@
 // The numerical guards: where a plan cannot be computed accurately in the scalar type, NumericalLimit with a clear
 // message instead of garbage; and just inside each limit, a plan that is still finite and at rest. The limits
-// themselves are measured in the README ("Numerical limits").
+// themselves are measured in docs/accuracy.md ("Numerical limits").
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -167,7 +167,7 @@ TEST_CASE("arm data whose dimensionless ratios overflow: NumericalLimit, not an 
 }
 
 TEST_CASE("at the validation limits (n_e = 63 at degree 255, m = 3 with n_e = 21) the plan stays at rest", "[limits]") {
-  // Measured against a 50-digit plan (README, Numerical limits): torque within 8e-15 of the peak at n_e = 63,
+  // Measured against a 50-digit plan (docs/accuracy.md, Numerical limits): torque within 8e-15 of the peak at n_e = 63,
   // degree 255, and 8e-14 at n_e = 21, m = 3, degree 255. Here: the end state, finite samples.
   for (const auto& [modes, robust] : {std::pair<int, int>{63, 1}, std::pair<int, int>{21, 3}}) {
     const auto model = ModalModel<double>::from_arm(flexarm::paper_arm<double>(), modes);

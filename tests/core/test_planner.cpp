@@ -44,7 +44,7 @@ TEST_CASE("the paper's plan satisfies eqs. (2), (3) and (6) along the move", "[p
     worst_output = std::max(worst_output,
                             std::abs(sample.angle + plan.output_coefficients().dot(sample.deflection) - sample.output));
   }
-  // Tolerances: 1e-9 relative (the README's, Numerical accuracy); the Chebyshev tables are exact to a few ulps of the peak.
+  // Tolerances: 1e-9 relative (docs/accuracy.md); the Chebyshev tables are exact to a few ulps of the peak.
   std::printf("paper plan: |J theta'' - tau|/peak %.2e, mode equations %.2e, |theta + c.delta - y_d| %.2e rad\n",
               worst_rigid / peak, worst_modes, worst_output);
   CHECK(worst_rigid / peak < 1e-9);

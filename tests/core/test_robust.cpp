@@ -77,14 +77,14 @@ TEST_CASE("residual vibration falls as eps^m for a small frequency error eps", "
       // bent by the next order (see residual_power) by up to 0.2.
       CHECK(fit.leading_power == Approx(m).margin(0.05));
       CHECK(fit.raw_slope == Approx(m).margin(0.2));
-      // The README's "leading powers 1.00, 2.00, 3.00" are those of a plant above the model: to the digits printed.
+      // docs/optimization.md's "leading powers 1.00, 2.00, 3.00" are those of a plant above the model: to the digits printed.
       if (sign > 0) CHECK(fit.leading_power == Approx(m).margin(0.005));
     }
   }
 }
 
-TEST_CASE("what robustness buys at +-10 % frequency error: the README's table and its claims", "[robust][report]") {
-  // The README's table (90 deg, T = 1 s and 2 s, m = 1 .. 3): peak torque [N m] and the worst mode's residual
+TEST_CASE("what robustness buys at +-10 % frequency error: docs/optimization.md's table and its claims", "[robust][report]") {
+  // docs/optimization.md's table (90 deg, T = 1 s and 2 s, m = 1 .. 3): peak torque [N m] and the worst mode's residual
   // amplitude at -10 % and +10 % [rad], each as printed, so within half a unit of its last digit.
   struct Row {
     double duration;

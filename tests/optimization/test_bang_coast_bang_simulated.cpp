@@ -1,4 +1,4 @@
-// Bang-coast-bang (README, Using the actuator well) on an independent integration (CVODE): on the paper's example
+// Bang-coast-bang (docs/optimization.md, Bang-coast-bang design outputs) on an independent integration (CVODE): on the paper's example
 // the bang-coast-bang plan leaves as little residual vibration after T as the 19th-degree polynomial, with >= 70 %
 // lower peak torque.
 #include <catch2/catch.hpp>

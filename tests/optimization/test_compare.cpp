@@ -1,5 +1,5 @@
 // compare_methods(): flexarm's profiles against ZV, ZVD and EI shaping on the paper's arm (90 deg, n_e = 3), and
-// the README's claims: at the same tau_max the minimum-time move is faster than the ZVD-shaped bang-bang, and at the
+// docs/optimization.md's claims: at the same tau_max the minimum-time move is faster than the ZVD-shaped bang-bang, and at the
 // robustness ZVD or EI itself achieves the robust minimum-time move is faster than both.
 #include <catch2/catch.hpp>
 
@@ -77,7 +77,7 @@ TEST_CASE("compare for a given T = 2 s: peaks, and the fixed-T errors", "[optimi
   options.duration = 2.0;
   options.methods = {ComparedMethod::polynomial, ComparedMethod::bang_coast_bang, ComparedMethod::zvd};
   const Comparison comparison = compare_methods(paper_model(), kMove, options);
-  // The README's numbers: 2.787 N m and 0.776 N m.
+  // docs/optimization.md's numbers: 2.787 N m and 0.776 N m.
   CHECK(find(comparison, ComparedMethod::polynomial).peak == Approx(2.787).epsilon(1e-3));
   CHECK(find(comparison, ComparedMethod::bang_coast_bang).peak == Approx(0.776).epsilon(1e-3));
   CHECK(find(comparison, ComparedMethod::zvd).duration == Approx(2.0).epsilon(1e-12));

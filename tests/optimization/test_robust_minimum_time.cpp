@@ -1,4 +1,4 @@
-// Robust minimum time (README, Optimised profiles): the shortest rest-to-rest move under |tau| <= tau_max whose residual
+// Robust minimum time (docs/optimization.md, Optimised profiles): the shortest rest-to-rest move under |tau| <= tau_max whose residual
 // vibration stays below V_i in every mode for every plant frequency within +-15 % of the model's, V_i = 5 % of
 // what the unshaped rigid bang-bang under tau_max leaves. Checked by an independent Duhamel integration on a
 // frequency grid 5 times denser than the LP's samples, and against the non-robust minimum time.

@@ -1,5 +1,5 @@
 /// @file
-/// flexarm's profiles and the input-shaping baselines side by side on one arm and one move (README, flexarm against
+/// flexarm's profiles and the input-shaping baselines side by side on one arm and one move (docs/optimization.md, flexarm against
 /// input shaping): per method, the move time under a torque limit tau_max (or the peak torque for a given T), the
 /// RMS torque, the ratio of the peak to the rigid floor 4 J |dtheta| / T^2, and the residual vibration after the
 /// move on the nominal plant and with every plant frequency off by a relative error (input gains unchanged).
@@ -56,7 +56,7 @@ struct CompareOptions {
   std::vector<double> frequency_errors{0.05, 0.10, 0.20};
   /// The curves' frequency errors (default -30 % .. +30 % in steps of 1 %).
   std::vector<double> curve_errors;
-  /// The LP family of the three optimised methods (32 intervals: the README's minimum-time numbers).
+  /// The LP family of the three optimised methods (32 intervals: docs/optimization.md's minimum-time numbers).
   ProfileFamily family = [] {
     ProfileFamily f;
     f.intervals = 32;
@@ -110,7 +110,7 @@ double residual_percent(const ModalModel<double>& model, const std::function<dou
                         double duration, const std::vector<double>& breaks, double reference_torque,
                         double frequency_error);
 
-/// "Equal robustness" (README, flexarm against input shaping): the band the shaped bang-bang achieves on this arm,
+/// "Equal robustness" (docs/optimization.md, flexarm against input shaping): the band the shaped bang-bang achieves on this arm,
 /// the largest +-band (to 0.1 %) over which its residual stays <= `tolerance` (fraction of the unshaped envelope)
 /// in every mode, and the robust minimum-time move with that band and tolerance.
 struct MatchedRobustness {

@@ -1,5 +1,5 @@
 /// @file
-/// Optimised rest-to-rest profiles, beyond the paper (README, Optimised profiles): the design output y_d is a
+/// Optimised rest-to-rest profiles, beyond the paper (docs/optimization.md, Optimised profiles): the design output y_d is a
 /// clamped B-spline (spline_profile.hpp) whose first and last 2 n_e + 2 control points are fixed to theta_i and
 /// theta_f, so that every candidate is an exactly rest-to-rest plan of eq. (13); the torque
 ///   tau_d(x) = J / T^2 sum_k a_k y_d^(k+2)(x)   (a_k: mode_operator(), x = t / T)

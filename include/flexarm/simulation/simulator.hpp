@@ -25,7 +25,7 @@ using TorqueLaw = std::function<double(double t, const ArmState<double>& state)>
 struct SimulationOptions {
   /// CVODE's tolerances: per component, |local error| <= rtol |x| + atol. At the defaults the integration
   /// floor on the paper's example is ~1e-10 of the peak deflection and ~1e-17 of the peak vibration energy
-  /// (measured; see the README); rtol 1e-12 lowers it to ~1e-12 and ~1e-22.
+  /// (measured; docs/simulation.md); rtol 1e-12 lowers it to ~1e-12 and ~1e-22.
   double relative_tolerance = 1e-10;
   double absolute_tolerance = 1e-12;
   Method method = Method::bdf;
