@@ -46,6 +46,7 @@ add_dependencies(test_table_header flexarm_generated_plan_headers)
 add_executable(embedded_example ${PROJECT_SOURCE_DIR}/docs/embedded_example.cpp)
 target_include_directories(embedded_example PRIVATE ${PROJECT_SOURCE_DIR}/include ${FLEXARM_GENERATED_DIR})
 target_link_libraries(embedded_example PRIVATE flexarm_warnings)
+target_compile_features(embedded_example PRIVATE cxx_std_17)  # clang defaults to C++14
 target_compile_options(embedded_example PRIVATE -fno-exceptions -fno-rtti -Wdouble-promotion)
 add_dependencies(embedded_example flexarm_generated_plan_headers)
 add_test(NAME docs_embedded_example COMMAND embedded_example)
