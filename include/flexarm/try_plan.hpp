@@ -64,6 +64,7 @@ PlanResult<Scalar, Modes> plan_or_status(Planner&& planner) noexcept {
 template <class Scalar, int Modes>
 PlanResult<Scalar, Modes> try_plan_rest_to_rest(const ModalModel<Scalar, Modes>& model, const RestToRest<Scalar>& move,
                                                 const ProfileOptions& options = {}) noexcept {
+  // cppcheck-suppress throwInNoexceptFunction
   return detail::plan_or_status<Scalar, Modes>([&] { return plan_rest_to_rest(model, move, options); });
 }
 
@@ -74,6 +75,7 @@ PlanResult<Scalar, Modes> try_plan_state_to_state(const ModalModel<Scalar, Modes
                                                   const ArmState<Scalar, Modes>& final_state, const Scalar& duration,
                                                   const ProfileOptions& options = {}) noexcept {
   return detail::plan_or_status<Scalar, Modes>(
+      // cppcheck-suppress throwInNoexceptFunction
       [&] { return plan_state_to_state(model, initial, final_state, duration, options); });
 }
 
@@ -82,6 +84,7 @@ template <class Scalar, int Modes>
 PlanResult<Scalar, Modes> try_plan_bang_coast_bang(const ModalModel<Scalar, Modes>& model,
                                                    const RestToRest<Scalar>& move,
                                                    const BangCoastBangOptions& options = {}) noexcept {
+  // cppcheck-suppress throwInNoexceptFunction
   return detail::plan_or_status<Scalar, Modes>([&] { return plan_bang_coast_bang(model, move, options); });
 }
 

@@ -46,6 +46,6 @@ std::string format_pair(double first, double second);
 /// @throws UsageError for bad flags, Failure when the work cannot be done.
 void run_excite(const CommonOptions& common, const ExciteOptions& options);
 /// @throws UsageError for bad flags, Failure for bad data or a fit that fails (nothing is written then).
-void run_identify(const CommonOptions& common, const IdentifyOptions& options);
+void run_identify(const CommonOptions& common, const IdentifyOptions& flags);
 
 }  // namespace flexarm::cli

@@ -85,6 +85,7 @@ Excursion excursion_of(const ModalModel<double>& model, const std::vector<double
   double angle = 0, rate = 0;
   const int n = model.modes();
   std::vector<HeldMode> modes;
+  modes.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) modes.emplace_back(model.frequencies()(i), model.damping()(i), h);
   // delta_i(k) from the held difference equations (unit input gain), the last two values of each.
   Eigen::VectorXd now = Eigen::VectorXd::Zero(n), before = Eigen::VectorXd::Zero(n);

@@ -96,7 +96,7 @@ Eigen::MatrixXd inverse_normal_matrix(const Eigen::MatrixXd& a) {
   Eigen::VectorXd s = svd.singularValues();
   const double floor = 1e-13 * s.maxCoeff();
   for (Eigen::Index j = 0; j < s.size(); ++j) s(j) = std::max(s(j), floor);
-  const Eigen::MatrixXd v = svd.matrixV();
+  const Eigen::MatrixXd& v = svd.matrixV();
   const Eigen::MatrixXd inner = v * s.array().square().inverse().matrix().asDiagonal() * v.transpose();
   return scale.cwiseInverse().asDiagonal() * inner * scale.cwiseInverse().asDiagonal();
 }
@@ -130,7 +130,7 @@ struct Problem : Eigen::DenseFunctor<double> {
   int operator()(const Eigen::VectorXd& x, Eigen::VectorXd& f) const {
     std::vector<double> omega, zeta;
     poles(x, omega, zeta);
-    const Eigen::VectorXcd model = make_basis(s, omega, zeta, transient) * x.tail(x.size() - 2 * n).cast<Complex>();
+    const Eigen::VectorXcd model = make_basis(s, omega, zeta, transient) * x.tail(x.size() - 2 * Eigen::Index{n}).cast<Complex>();
     for (std::size_t k = 0; k < s.size(); ++k) {
       const auto row = static_cast<Eigen::Index>(k);
       const Complex e = w(row) * (channel.output[k] - model(row));
@@ -143,7 +143,7 @@ struct Problem : Eigen::DenseFunctor<double> {
   int df(const Eigen::VectorXd& x, Eigen::MatrixXd& jacobian) const {
     std::vector<double> omega, zeta;
     poles(x, omega, zeta);
-    const Eigen::VectorXd p = x.tail(x.size() - 2 * n);
+    const Eigen::VectorXd p = x.tail(x.size() - 2 * Eigen::Index{n});
     const ComplexMatrix basis = make_basis(s, omega, zeta, transient);
     jacobian.rightCols(p.size()) = -real_rows(basis, w);
     // d/d ln omega_i and d/d ln zeta_i by central differences of mode i's columns (error ~ step^2 = 1e-12).
@@ -204,7 +204,7 @@ void ModalFitter::use_error_variance(const ModalFit& fit) {
       r(k) = channel_.periods[m][at] - g * s.input_periods[m][at];
     }
     const Eigen::VectorXcd c = solver.solve(Eigen::VectorXcd(w.cast<Complex>().asDiagonal() * r));
-    residuals.push_back(r - leakage * c);
+    residuals.emplace_back(r - leakage * c);
   }
   // The scatter relative to the variance predicted from the separately smoothed noises of Y and U: smoothing
   // the ratio keeps the predicted shape (|G|^2 var U peaks at every resonance) and corrects its level.
@@ -276,7 +276,7 @@ ModalFit ModalFitter::linear(const std::vector<double>& omega, const std::vector
   set_linear_parameters(fit, p);
   fit.cost = (b - a * p).squaredNorm();
   fit.residuals = static_cast<int>(b.size());
-  fit.covariance = Eigen::MatrixXd::Identity(2 * fit.modes() + p.size(), 2 * fit.modes() + p.size());
+  fit.covariance = Eigen::MatrixXd::Identity(2 * Eigen::Index{fit.modes()} + p.size(), 2 * Eigen::Index{fit.modes()} + p.size());
   return fit;
 }
 
@@ -293,7 +293,7 @@ ModalFit ModalFitter::refine(const ModalFit& start, int max_evaluations) const {
       x(i) = std::log(fit.omega[static_cast<std::size_t>(i)]);
       x(n + i) = std::log(fit.zeta[static_cast<std::size_t>(i)]);
     }
-    x.tail(x.size() - 2 * n) = linear_parameters(fit);
+    x.tail(x.size() - 2 * Eigen::Index{n}) = linear_parameters(fit);
     Eigen::LevenbergMarquardt<Problem> solver(problem);
     solver.setMaxfev(max_evaluations);
     solver.setXtol(1e-10);
@@ -302,7 +302,7 @@ ModalFit ModalFitter::refine(const ModalFit& start, int max_evaluations) const {
     using namespace Eigen::LevenbergMarquardtSpace;
     converged = status != ImproperInputParameters && status != TooManyFunctionEvaluation && status != UserAsked;
     problem.poles(x, fit.omega, fit.zeta);
-    set_linear_parameters(fit, x.tail(x.size() - 2 * n));
+    set_linear_parameters(fit, x.tail(x.size() - 2 * Eigen::Index{n}));
     if (!converged) break;
   }
   w = weights(&fit);
@@ -312,7 +312,7 @@ ModalFit ModalFitter::refine(const ModalFit& start, int max_evaluations) const {
     x(i) = std::log(fit.omega[static_cast<std::size_t>(i)]);
     x(n + i) = std::log(fit.zeta[static_cast<std::size_t>(i)]);
   }
-  x.tail(x.size() - 2 * n) = linear_parameters(fit);
+  x.tail(x.size() - 2 * Eigen::Index{n}) = linear_parameters(fit);
   problem(x, f);
   Eigen::MatrixXd jacobian(problem.values(), problem.inputs());
   problem.df(x, jacobian);
@@ -341,6 +341,7 @@ TipFit fit_tip(const LineSpectrum& s, const Channel& tip, const ModalFit& poles,
   const int columns = first_transient + (s.periodic ? rigid_transients + 2 * n : 0);
   ComplexMatrix basis(static_cast<Eigen::Index>(s.size()), columns);
   std::vector<HeldMode> modes;
+  modes.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i)
     modes.emplace_back(poles.omega[static_cast<std::size_t>(i)],
                        std::min(poles.zeta[static_cast<std::size_t>(i)], kLargestDamping), s.sample_period);

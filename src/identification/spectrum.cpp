@@ -241,18 +241,18 @@ LineSpectrum welch_spectrum(const Record& record, int segment, double low_hz, do
     const Complex h = syu[j] / suu[j];
     out.frequency_hz.push_back(k * out.resolution_hz);
     out.shift.push_back(std::polar(1.0, -2 * M_PI * k / segment));
-    out.input.push_back(1.0);
+    out.input.emplace_back(1.0);
     out.input_variance.push_back(0.0);
     out.clamped.output.push_back(h);
     out.clamped.output_variance.push_back((1 - coherence) / (segments * coherence) * std::norm(h));
-    out.clamped.cross_variance.push_back(0.0);
+    out.clamped.cross_variance.emplace_back(0.0);
     if (out.tip) {
       const double tip_coherence = std::norm(stu[j]) / (suu[j] * stt[j]);
       const Complex ht = stu[j] / suu[j];
       out.tip->output.push_back(ht);
       out.tip->output_variance.push_back((1 - tip_coherence) / (segments * std::max(tip_coherence, 1e-12)) *
                                          std::norm(ht));
-      out.tip->cross_variance.push_back(0.0);
+      out.tip->cross_variance.emplace_back(0.0);
     }
   }
   return out;

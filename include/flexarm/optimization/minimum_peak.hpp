@@ -127,7 +127,7 @@ class InfeasibleLimits : public std::runtime_error {
 ///         robustness band or the torque limit cannot be met (with the smallest feasible T for a torque/rate
 ///         limit); LpError when CLP fails.
 MinimumPeakResult minimum_peak_plan(const ModalModel<double>& model, const RestToRest<double>& move,
-                                    const MinimumPeakOptions& options = {});
+                                    const MinimumPeakOptions& requested = {});
 
 struct PiecewiseConstantOptimum {
   PiecewiseConstantTorque<double> torque;
@@ -165,6 +165,6 @@ struct MinimumTimeResult {
 /// @throws flexarm::InvalidInput for tau_max <= 0, equal angles or other bad input; InfeasibleLimits when no T up
 ///         to `longest` meets the limits (e.g. an unmeetable band or tolerance); LpError when CLP fails.
 MinimumTimeResult minimum_time_plan(const ModalModel<double>& model, const RestToRestAngles& move,
-                                    const MinimumTimeOptions& options);
+                                    const MinimumTimeOptions& requested);
 
 }  // namespace flexarm::optimization
