@@ -205,11 +205,13 @@ StepsOptimum solve_steps(const ModalModel<double>& model, int steps, double T, d
     const LpSolution solution = lp.solve();
     ++optimum.solves;
     optimum.samples = lp.cuts();
-    if (solution.status != LpStatus::optimal)
+    // t = 0 (no torque at all) is always feasible: an optimum at 0 means no move meets the limits, and so does
+    // CLP's "primal infeasible", which it reports when t = 0 is the only point left (many band cuts, short T).
+    const bool only_zero = solution.status == LpStatus::infeasible;
+    if (solution.status != LpStatus::optimal && !only_zero)
       throw LpError("steps LP (T = " + std::to_string(T) + " s, " + std::to_string(steps) + " steps, " +
                     std::to_string(lp.rows()) + " rows): CLP " + solution.message);
-    const double t = solution.x(steps);
-    // t = 0 (no torque at all) is always feasible: an optimum at 0 means no move meets the limits.
+    const double t = only_zero ? 0 : solution.x(steps);
     if (!(t > 1e-9)) {
       optimum.feasible = false;
       optimum.why = limits.robustness ? (limits.rate_limit ? "the rate limit and the robustness band"

@@ -111,6 +111,19 @@ TEST_CASE("steps family, robust: every mode within V over the whole band", "[opt
     CHECK(result.best.peak <= 1.0);
     // Shorter than the smooth family's robust minimum time (1.8197 s, docs/optimization.md).
     CHECK(result.duration < 1.8);
+    // The robust optimum for this controller: one period shorter, the lowest robust peak (a fresh LP, no cuts or
+    // start carried over from the search, the same absolute tolerances) exceeds tau_max. So the time is within one
+    // period (0.3 %) of the robust optimum, inside the brief's 1 %.
+    const int steps = static_cast<int>(std::lround(result.duration * 200));
+    MinimumPeakOptions shorter;
+    shorter.torque_family = TorqueFamily::steps;
+    shorter.control_rate = 200;
+    shorter.robustness = band;
+    shorter.robustness->fraction = 0;
+    shorter.robustness->tolerance = unshaped_bang_bang_tolerance(paper_model(), 1.0, 0.05);
+    const MinimumPeakResult one_less = minimum_peak_plan(paper_model(), {0, kFinal, (steps - 1) / 200.0}, shorter);
+    WARN("robust steps one period shorter: peak " << one_less.peak << " N m");
+    CHECK(one_less.peak > 1.0);
   }
 }
 
@@ -129,4 +142,44 @@ TEST_CASE("steps family: rates and durations it cannot serve", "[optimization][s
   options.robustness->band = 0.6;
   CHECK_THROWS_WITH(minimum_peak_plan(paper_model(), {0, kFinal, 2.0}, options),
                     Contains("robustness.band = 0.6 is invalid: allowed a relative frequency error in (0, 0.5]"));
+}
+
+TEST_CASE("steps family, torque-rate limit: every step within R h of the last, and the move still ends at rest",
+          "[optimization][steps][rate]") {
+  const double rate = 200, limit = 3;  // Hz, N m/s: 0.015 N m a period, binding on the 0.63 N m torque of a 2 s move
+  const double h = 1 / rate;
+  MinimumPeakOptions options;
+  options.torque_family = TorqueFamily::steps;
+  options.control_rate = rate;
+  const MinimumPeakResult free = minimum_peak_plan(paper_model(), {0, kFinal, 2.0}, options);
+  options.rate_limit = limit;
+  const MinimumPeakResult limited = minimum_peak_plan(paper_model(), {0, kFinal, 2.0}, options);
+  REQUIRE(limited.plan.pieces() == 400);
+  // The levels read back from the plan's own evaluator, mid-step; from zero torque before and back to it after.
+  double previous = 0, largest = 0;
+  for (int k = 0; k <= 400; ++k) {
+    const double level = k < 400 ? limited.plan.torque((k + 0.5) * h) : 0.0;
+    largest = std::max(largest, std::abs(level - previous));
+    previous = level;
+  }
+  WARN("rate-limited peak " << limited.peak << " N m (free " << free.peak << " N m), largest step "
+                            << largest / h << " N m/s");
+  // CLP's feasibility tolerance (1e-7 relative to the normalised levels) is all a step may exceed R h by.
+  CHECK(largest <= limit * h * (1 + 1e-6));
+  CHECK(largest >= 0.99 * limit * h);  // the limit binds: this test can fail
+  CHECK(limited.peak > free.peak);
+  // At rest at the end, by Duhamel's integral of the plan's torque (independent of the LP's exact hold): each
+  // mode's residual below 1e-9 of the unshaped envelope, and the rigid body at theta_f with zero rate.
+  const DuhamelQuadrature rule(2.0, limited.plan.breakpoints(), 400);
+  const Eigen::VectorXd torque = rule.sample([&](double t) { return limited.plan.torque(t); });
+  const auto& model = paper_model();
+  for (int i = 0; i < model.modes(); ++i) {
+    const double omega = model.frequencies()(i), gain = model.input_gains()(i);
+    const double envelope = 4 * limited.rigid_floor * std::abs(gain) / (omega * omega);
+    CHECK(residual_amplitude(rule.spectrum(torque, omega), omega, gain) / envelope < 1e-9);
+  }
+  PlanSample<double> end = limited.plan.make_sample();
+  limited.plan.evaluate(2.0, end);  // the plan's exact state at T (rigid motion in closed form)
+  CHECK(end.angle == Approx(kFinal).epsilon(1e-12));
+  CHECK(std::abs(end.angle_rate) < 1e-12);
 }
