@@ -15,7 +15,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)
 
 add_library(flexarm_cli_lib STATIC
-  parameters.cpp arm_model.cpp instantiations.cpp table.cpp output.cpp gnuplot.cpp report.cpp plan_sampling.cpp
+  parameters.cpp arm_model.cpp instantiations.cpp table.cpp output.cpp gnuplot.cpp report.cpp plan_sampling.cpp optimal_plan.cpp
   commands.cpp modes.cpp plan.cpp simulate.cpp figures.cpp run_cli.cpp
   csv_input.cpp identification_flags.cpp excite.cpp identify.cpp identify_report.cpp)
 # Position independent: the Python module (python/) links its parameter-file reader.

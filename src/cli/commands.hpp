@@ -42,9 +42,15 @@ struct PlanOptions {
   int robust = 1;        ///< m
   double rate = 1000;    ///< [Hz]
   BoundaryFlags from, to;  ///< non-rest boundary states (a state-to-state plan)
-  std::string profile = "polynomial";  ///< or "bang-coast-bang" (plan --profile)
+  bool time_given = false;  ///< --time on the command line (min-time finds T and refuses one)
+  std::string profile = "polynomial";  ///< or "bang-coast-bang", "min-peak", "min-time" (--profile)
   double transition = 0.1, coast = 0;  ///< bang-coast-bang shape (fractions of T)
   bool shape_given = false;            ///< --transition or --coast on the command line (they need bang-coast-bang)
+  // The optimal profiles (min-peak, min-time: docs/optimal_profiles.md).
+  std::optional<std::string> family;     ///< --family steps (default: held over each period of --rate) or smooth
+  std::optional<double> torque_limit;    ///< min-time's tau_max; min-peak: a limit its peak must meet [N m]
+  std::optional<double> rate_limit;      ///< |d tau / dt| <= rate_limit [N m/s]
+  std::optional<double> band, tolerance;  ///< robust: every mode's residual <= V x the envelope for errors in +-B
   std::optional<std::string> export_name;    ///< --name: the exported plan's C++ identifier (--format cpp)
   std::optional<std::string> export_scalar;  ///< --scalar: float (default) or double (--format cpp)
 };

@@ -7,6 +7,7 @@
 #include "cli_error.hpp"
 #include "commands.hpp"
 #include "gnuplot.hpp"
+#include "optimal_plan.hpp"
 #include "output.hpp"
 #include "plan_sampling.hpp"
 #include "report.hpp"
@@ -46,16 +47,20 @@ void run_plan(const CommonOptions& common, const PlanOptions& options) {
   check_export_flags(options, format);
   check_output_path(common.output);
   check_output_path(common.plot);
-  const std::vector<double> times = plan_times(options);
+  check_optimal_flags(options);
+  if (options.profile != "min-time") plan_times(options);  // a grid too large fails before any work
   const ArmInput input = load_arm(common.params_file, common.overrides);
   const ArmModel model = build_model(input, common.modes);
-  const Plan<double> plan = make_plan(model.modal(), options);
-  const Table table = plan_table(plan, times);
+  OptimalReport optimal;
+  const Plan<double> plan = make_plan(model.modal(), options, &optimal);
+  const Table table = plan_table(plan, plan_times(plan.duration(), options.rate));
+  const bool optimized = is_optimal_profile(options.profile);
 
   std::unique_ptr<AtomicFile> plot;
   if (!common.plot.empty())
     plot = render_svg(plan_figure(table, printf_string("%g deg", options.to_deg - options.from_deg) +
-                                             printf_string(" in %g s", options.time)),
+                                             printf_string(" in %g s", plan.duration()) +
+                                             (optimized ? " (" + options.profile + ", " + optimal.family + ")" : "")),
                       common.plot);
 
   std::string content;
@@ -71,15 +76,25 @@ void run_plan(const CommonOptions& common, const PlanOptions& options) {
                               {"degree", plan.degree()},
                               {"robust_order", plan.robust_order()},
                               {"rate_hz", options.rate},
-                              {"samples", times.size()},
+                              {"samples", table.rows()},
                               {"peak_torque", plan.peak_torque()},
-                              {"state_to_state", options.from.any() || options.to.any()}};
+                              {"state_to_state", options.from.any() || options.to.any()},
+                              {"profile", options.profile}};
+    if (optimized) summary["optimal"] = optimal_report_json(optimal);
     nlohmann::json document = {{"command", "plan"}, {"version", FLEXARM_VERSION}, {"arm", arm_json(input)},
                                {"model", model_json(model)}, {"plan", summary},
                                {"samples", columns_json(table)}};
     content = dump(document);
   }
+  const bool on_stdout = written_in_place(common.output);
   write_outputs(common.output, content, *common.out, {plot.get()});
+  // An optimal plan's report goes beside the output (as simulate's): to stderr when the output takes stdout.
+  if (optimized && format != "json") {
+    if (on_stdout)
+      *common.err << optimal_report_text(optimal) << std::flush;
+    else
+      write_output("-", optimal_report_text(optimal), *common.out);
+  }
 }
 
 }  // namespace flexarm::cli

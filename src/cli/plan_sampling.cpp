@@ -5,6 +5,7 @@
 
 #include "cli_error.hpp"
 #include "flexarm/bang_coast_bang.hpp"
+#include "optimal_plan.hpp"
 
 namespace flexarm::cli {
 namespace {
@@ -19,6 +20,9 @@ std::string flag_of(const std::string& field) {
   if (field == "modes") return "--modes";
   if (field == "transition") return "--transition";
   if (field == "coast") return "--coast";
+  if (field == "control_rate") return "--rate";
+  if (field == "torque_limit") return "--torque-limit";
+  if (field == "rate_limit") return "--rate-limit";
   if (field.rfind("initial", 0) == 0) return "--from-*";
   if (field.rfind("final", 0) == 0) return "--to-*";
   return "";
@@ -41,9 +45,10 @@ ArmState<double> boundary(const BoundaryFlags& flags, double angle_deg, int n, c
 
 }  // namespace
 
-Plan<double> make_plan(const ModalModel<double>& model, const PlanOptions& options) {
+Plan<double> make_plan(const ModalModel<double>& model, const PlanOptions& options, OptimalReport* optimal) {
   if (!std::isfinite(options.from_deg)) throw UsageError("--from must be a finite angle [deg]");
   if (!std::isfinite(options.to_deg)) throw UsageError("--to must be a finite angle [deg]");
+  check_optimal_flags(options);
   if (options.profile != "bang-coast-bang" && options.shape_given)
     throw UsageError("--transition and --coast shape a bang-coast-bang profile: add --profile bang-coast-bang");
   if (options.profile == "bang-coast-bang" && (options.degree != 0 || options.from.any() || options.to.any()))
@@ -52,6 +57,12 @@ Plan<double> make_plan(const ModalModel<double>& model, const PlanOptions& optio
   profile.degree = options.degree;
   profile.robust_order = options.robust;
   try {
+    if (is_optimal_profile(options.profile)) {
+      OptimalReport report;
+      Plan<double> plan = make_optimal_plan(model, options, report);
+      if (optimal) *optimal = std::move(report);
+      return plan;
+    }
     if (options.from.any() || options.to.any()) {
       const int n = model.modes();
       return plan_state_to_state(model, boundary(options.from, options.from_deg, n, "from"),
@@ -108,10 +119,14 @@ Table plan_table(const Plan<double>& plan, const std::vector<double>& times) {
 }
 
 std::vector<double> plan_times(const PlanOptions& options, double extra_time) {
-  const double samples = std::round((options.time + extra_time) * options.rate);
+  return plan_times(options.time, options.rate, extra_time);
+}
+
+std::vector<double> plan_times(double duration, double rate, double extra_time) {
+  const double samples = std::round((duration + extra_time) * rate);
   if (!(samples <= 5e7))
     throw UsageError("--time x --rate asks for " + std::to_string(samples) + " samples: at most 50 million");
-  return sample_times(options.time + extra_time, options.rate);
+  return sample_times(duration + extra_time, rate);
 }
 
 std::vector<double> sample_times(double duration, double rate) {

@@ -13,9 +13,12 @@
 
 namespace flexarm::cli {
 
-/// The plan of `options` for `model`: rest-to-rest, or state-to-state when a boundary flag is given.
+struct OptimalReport;
+
+/// The plan of `options` for `model`: rest-to-rest, or state-to-state when a boundary flag is given; an optimal
+/// profile's search results go to `optimal` when given (optimal_plan.hpp).
 /// @throws UsageError for a value of the command line out of range, Failure when the plan cannot be computed.
-Plan<double> make_plan(const ModalModel<double>& model, const PlanOptions& options);
+Plan<double> make_plan(const ModalModel<double>& model, const PlanOptions& options, OptimalReport* optimal = nullptr);
 
 /// t,tau,y,theta,theta_dot,theta_c,theta_c_dot,y_tip,delta_1..delta_N,delta_dot_1..delta_dot_N.
 std::vector<std::string> plan_columns(int modes);
@@ -25,6 +28,8 @@ Table plan_table(const Plan<double>& plan, const std::vector<double>& times);
 
 /// The sample grid of `options` (t = k / rate up to round(T rate)), with a clear error when too large.
 std::vector<double> plan_times(const PlanOptions& options, double extra_time = 0);
+/// The same for a plan of `duration` (min-time finds its own).
+std::vector<double> plan_times(double duration, double rate, double extra_time = 0);
 
 /// The sample grid t_k = k / rate, k = 0 .. round(duration * rate), both ends included.
 std::vector<double> sample_times(double duration, double rate);

@@ -70,7 +70,8 @@ void add_common(CLI::App& app, cli::CommonOptions& common, ParameterFlags& flags
 }
 
 void add_plan_options(CLI::App& app, cli::PlanOptions& plan) {
-  app.add_option("--time", plan.time, "duration T [s] (default 2)")->check(positive)->type_name("T");
+  app.add_option("--time", plan.time, "duration T [s] (default 2; min-time finds it)")
+      ->check(positive)->type_name("T")->each([&plan](const std::string&) { plan.time_given = true; });
   app.add_option("--from", plan.from_deg, "initial angle [deg] (default 0)")->type_name("DEG");
   app.add_option("--to", plan.to_deg, "final angle [deg] (default 90)")->type_name("DEG");
   app.add_option("--degree", plan.degree, "degree of the design-output polynomial, odd (default 4 m n_e + 7: 19 for n_e = 3)")
@@ -89,14 +90,26 @@ void add_plan_options(CLI::App& app, cli::PlanOptions& plan) {
 }
 
 void add_profile_options(CLI::App& app, cli::PlanOptions& plan) {
-  app.add_option("--profile", plan.profile, "design output: polynomial (default) or bang-coast-bang")
-      ->check(CLI::IsMember({"polynomial", "bang-coast-bang"}))->type_name("NAME");
+  app.add_option("--profile", plan.profile,
+                 "polynomial (default), bang-coast-bang, min-peak (at --time) or min-time (under --torque-limit)")
+      ->check(CLI::IsMember({"polynomial", "bang-coast-bang", "min-peak", "min-time"}))->type_name("NAME");
   const auto note_shape = [&plan](const std::string&) { plan.shape_given = true; };
   app.add_option("--transition", plan.transition,
                  "bang-coast-bang: each of the four transitions, fraction of T in (0, 0.25] (default 0.1)")
       ->type_name("X")->each(note_shape);
   app.add_option("--coast", plan.coast, "bang-coast-bang: coast phase, fraction of T (default 0)")
       ->type_name("X")->each(note_shape);
+  const char* group = "Optimal profiles (min-peak, min-time: docs/optimal_profiles.md)";
+  app.add_option("--family", plan.family, "steps (default: the torque held over each period of --rate, the exact "
+                                          "optimum for that controller) or smooth (a spline, torque rate continuous)")
+      ->check(CLI::IsMember({"smooth", "steps"}))->group(group)->type_name("NAME");
+  app.add_option("--rate-limit", plan.rate_limit, "torque-rate limit |d tau/dt| <= R [N m/s]")
+      ->check(positive)->group(group)->type_name("R");
+  app.add_option("--band", plan.band, "robust: relative frequency error B in (0, 0.5] every mode must tolerate")
+      ->group(group)->type_name("B");
+  app.add_option("--tolerance", plan.tolerance,
+                 "robust: residual <= V x the unshaped rigid bang-bang's envelope over the band, V in (0, 1)")
+      ->group(group)->type_name("V");
 }
 
 void add_export_options(CLI::App& app, cli::PlanOptions& plan) {
@@ -165,22 +178,32 @@ const Subcommand kSubcommands[] = {
      "csv (default), json (summary, modal data and samples) or cpp (a C++ header: the plan table)",
      "CSV columns: t,tau,y,theta,theta_dot,theta_c,theta_c_dot,y_tip,delta_1..delta_N,delta_dot_1..delta_dot_N\n"
      "Example: flexarm plan --to 45 --time 1 --rate 10000 -o move.csv --plot move.svg\n"
-     "Example: flexarm plan --format cpp --name paper_move -o paper_move.hpp   (for a microcontroller)",
+     "Example: flexarm plan --format cpp --name paper_move -o paper_move.hpp   (for a microcontroller)\n"
+     "Example: flexarm plan --profile min-time --torque-limit 1 --family steps --band 0.15 --tolerance 0.05",
      [](CLI::App& app, CommandLine& line) {
        add_plan_options(app, line.plan);
        add_profile_options(app, line.plan);
+       app.add_option("--torque-limit", line.plan.torque_limit,
+                      "min-time: |tau| <= TAU [N m]; min-peak: a limit its peak must meet")
+           ->check(positive)->group("Optimal profiles (min-peak, min-time: docs/optimal_profiles.md)")->type_name("TAU");
        add_export_options(app, line.plan);
      },
      [](const CommandLine& line) { cli::run_plan(line.common, line.plan); }},
     {"simulate", "the plan run through the CVODE simulator, with residual vibration after T",
      "csv (default) or json (summary and modal data)",
      "The residual summary goes to stderr (to stdout when -o is given).\n"
-     "Example: flexarm simulate --plant-modes 6 --stiffness-scale 0.9 --kp 20 --kd 1 -o run.csv",
+     "Example: flexarm simulate --plant-modes 6 --stiffness-scale 0.9 --kp 20 --kd 1 -o run.csv\n"
+     "Example: flexarm simulate --profile min-time --torque-limit 1 --family steps --stiffness-scale 0.9",
      [](CLI::App& app, CommandLine& line) {
        add_plan_options(app, line.plan);
+       add_profile_options(app, line.plan);
        add_simulate_options(app, line.simulate);
      },
-     [](const CommandLine& line) { cli::run_simulate(line.common, line.plan, line.simulate); }},
+     [](const CommandLine& line) {
+       cli::PlanOptions plan = line.plan;  // the actuator's limit is also min-time's tau_max
+       if (plan.profile == "min-time") plan.torque_limit = line.simulate.torque_limit;
+       cli::run_simulate(line.common, plan, line.simulate);
+     }},
     {"figures", "the data and SVG plots of the paper's Figs. 1-10", "csv (the only format)",
      "Example: flexarm figures --out figures/",
      [](CLI::App& app, CommandLine& line) {

@@ -106,10 +106,11 @@ void run_simulate(const CommonOptions& common, const PlanOptions& options, const
   if (sim.kp > 0 && sim.kd == 0) throw UsageError("--kp needs --kd > 0 (the PD law of eq. (15) needs both gains)");
   check_output_path(common.output);
   check_output_path(common.plot);
-  const std::vector<double> times = plan_times(options, sim.settle);
+  if (options.profile != "min-time") plan_times(options, sim.settle);  // a grid too large fails before any work
   const ArmInput input = load_arm(common.params_file, common.overrides);
   const ArmModel model = build_model(input, common.modes);
   const Plan<double> plan = make_plan(model.modal(), options);
+  const std::vector<double> times = plan_times(plan.duration(), options.rate, sim.settle);
 
   const ArmInput plant_description = plant_input(input, sim);
   const ArmModel plant_model = build_model(plant_description, sim.plant_modes ? sim.plant_modes : std::optional<int>(model.modes()));

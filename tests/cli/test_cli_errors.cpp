@@ -288,6 +288,55 @@ TEST_CASE("the rest of docs/errors.md's bad-input table: state-to-state, simulat
   CHECK_FALSE(cli_test::exists(folder + "/f"));
 }
 
+#ifdef FLEXARM_OPTIMIZATION_HAS_COMPARE
+TEST_CASE("the optimal profiles (docs/optimal_profiles.md): flags out of place or range (exit 2), limits no move "
+          "meets (exit 1)") {
+  const std::string folder = cli_test::scratch_folder("optimal");
+  const std::vector<BadCase> cases = {
+      {{"plan", "--family", "steps"}, 2, {"--family applies only to --profile min-peak or min-time"}},
+      {{"plan", "--band", "0.1", "--tolerance", "0.05"}, 2, {"--band applies only to --profile min-peak or min-time"}},
+      {{"plan", "--profile", "bang-coast-bang", "--tolerance", "0.05"}, 2, {"--tolerance applies only"}},
+      {{"plan", "--rate-limit", "5"}, 2, {"--rate-limit applies only"}},
+      {{"plan", "--torque-limit", "1"}, 2, {"--torque-limit applies only"}},
+      {{"simulate", "--family", "smooth"}, 2, {"--family applies only"}},
+      {{"plan", "--profile", "min-peak", "--family", "wavy"}, 2, {"--family", "wavy", "smooth,steps"}},
+      {{"plan", "--profile", "min-time", "--time", "2", "--torque-limit", "1"}, 2,
+       {"--time does not apply to --profile min-time", "--profile min-peak"}},
+      {{"simulate", "--profile", "min-time", "--time", "2", "--torque-limit", "1"}, 2, {"--time does not apply"}},
+      {{"plan", "--profile", "min-time"}, 2, {"--profile min-time needs --torque-limit"}},
+      {{"simulate", "--profile", "min-time"}, 2, {"--profile min-time needs --torque-limit"}},
+      {{"plan", "--profile", "min-time", "--torque-limit", "0"}, 2, {"--torque-limit", "> 0", "got 0"}},
+      {{"plan", "--profile", "min-time", "--torque-limit", "-1"}, 2, {"--torque-limit", "> 0", "got -1"}},
+      {{"plan", "--profile", "min-time", "--torque-limit", "1", "--rate-limit", "0"}, 2, {"--rate-limit", "> 0"}},
+      {{"plan", "--profile", "min-peak", "--band", "0.6", "--tolerance", "0.05"}, 2, {"--band = 0.6", "(0, 0.5]"}},
+      {{"plan", "--profile", "min-peak", "--band", "0", "--tolerance", "0.05"}, 2, {"--band = 0", "(0, 0.5]"}},
+      {{"plan", "--profile", "min-time", "--torque-limit", "1", "--band", "0.1", "--tolerance", "1"}, 2,
+       {"--tolerance = 1", "(0, 1)"}},
+      {{"plan", "--profile", "min-peak", "--band", "0.1", "--tolerance", "-0.1"}, 2, {"--tolerance = -0.1"}},
+      {{"plan", "--profile", "min-peak", "--band", "0.1"}, 2, {"--band needs --tolerance"}},
+      {{"plan", "--profile", "min-peak", "--tolerance", "0.05"}, 2, {"--tolerance needs --band"}},
+      {{"plan", "--profile", "min-peak", "--degree", "19"}, 2, {"rest-to-rest", "--degree"}},
+      {{"plan", "--profile", "min-peak", "--to-rate", "1"}, 2, {"rest-to-rest", "--from-*/--to-*"}},
+      {{"plan", "--profile", "min-time", "--torque-limit", "1", "--to", "0"}, 2, {"final_angle = 0", "(from --to)"}},
+      // 80 Hz is 3.5 samples a period of the paper's third mode (22.87 Hz).
+      {{"plan", "--profile", "min-peak", "--rate", "80"}, 2,
+       {"control_rate = 80", "4 samples a period of the highest planned mode", "22.87", "(from --rate)"}},
+      {{"simulate", "--profile", "min-time", "--torque-limit", "1", "--rate", "80"}, 2, {"control_rate = 80"}},
+      {{"plan", "--profile", "min-peak", "--time", "2.0005"}, 2,
+       {"whole number of control periods at 1000 Hz", "nearest 2 s or 2.001 s", "(from --time)"}},
+      // Limits no move meets: the lowest peak (a feasible tau_max) and the smallest feasible T.
+      {{"plan", "--profile", "min-peak", "--torque-limit", "0.5"}, 1,
+       {"no move meets the limits", "torque_limit = 0.5", "lowest peak is 0.6291", "smallest feasible duration is 2.248 s"}},
+      {{"plan", "--profile", "min-peak", "--rate-limit", "2", "--rate", "200"}, 1,
+       {"no move meets the limits", "the rate limit", "smallest feasible duration is 2.16 s"}},
+      {{"plan", "--profile", "min-peak", "--time", "0.5", "--band", "0.15", "--tolerance", "0.01", "--rate", "200"}, 1,
+       {"robustness band and tolerance", "smallest feasible duration is"}},
+  };
+  // With -o too (no file created or truncated), except the rate-limited search (1 s a run).
+  for (const auto& bad : cases) check_bad(bad, folder, &bad != &cases[cases.size() - 2]);
+}
+#endif
+
 TEST_CASE("excite and identify: bad flags (exit 2), bad data and fits that fail (exit 1), no partial output") {
   const std::string folder = cli_test::scratch_folder("identify");
   const std::string data = cli_test::scratch_folder("identify-data");

@@ -1,0 +1,101 @@
+// flexarm plan and simulate --profile min-peak | min-time, end to end (the built binary): the CSV's columns and
+// grid as for every plan, at rest at the end, the JSON summary's residuals at +-5, 10, 20 %, the report beside the
+// output, and the plan on CVODE's independent integration. Steps family at low rates: each run well under a second.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+
+using cli_test::parse_csv;
+using cli_test::run;
+
+#ifdef FLEXARM_OPTIMIZATION_HAS_COMPARE
+namespace {
+double number(const std::string& cell) { return std::strtod(cell.c_str(), nullptr); }
+}  // namespace
+
+TEST_CASE("plan --profile min-time --family steps: the CSV of every plan, ending at rest at the found T") {
+  const auto result = run({"plan", "--profile", "min-time", "--torque-limit", "1", "--family", "steps"});
+  REQUIRE(result.status == 0);
+  const auto csv = parse_csv(result.out);
+  const std::vector<std::string> header = {"t", "tau", "y", "theta", "theta_dot", "theta_c", "theta_c_dot", "y_tip",
+                                           "delta_1", "delta_2", "delta_3", "delta_dot_1", "delta_dot_2", "delta_dot_3"};
+  REQUIRE(csv.header == header);
+  // 1.588 s at 1000 Hz (docs/optimal_profiles.md): t = k / 1000, k = 0..1588.
+  REQUIRE(csv.rows.size() == 1589);
+  CHECK(number(csv.rows.back()[0]) == Approx(1.588).margin(1e-12));
+  double peak = 0;
+  for (const auto& row : csv.rows) peak = std::max(peak, std::abs(number(row[1])));
+  CHECK(peak <= 1 + 1e-12);  // the limit
+  CHECK(peak >= 0.999);      // and used: a move any slower would not need it
+  // At rest at theta_f = pi/2: the plan's exact states (1e-12: rounding of the closed-form rigid motion).
+  const auto& last = csv.rows.back();
+  CHECK(number(last[3]) == Approx(M_PI / 2).margin(1e-12));
+  for (std::size_t c : {4u, 8u, 9u, 10u, 11u, 12u, 13u}) CHECK(std::abs(number(last[c])) < 1e-12);
+  // The report on stderr, as the CSV takes stdout: T, the rigid bound and the six residuals.
+  CHECK_THAT(result.err, Catch::Matchers::Contains("min-time, steps family at 1000 Hz: T = 1.588 s") &&
+                             Catch::Matchers::Contains("rigid bang-bang 1.58418 s") &&
+                             Catch::Matchers::Contains("-20 %") && Catch::Matchers::Contains("+5 %"));
+}
+
+TEST_CASE("plan --profile min-peak --format json: the summary's optimum and its residuals; -o puts the report on "
+          "stdout") {
+  const std::string folder = cli_test::scratch_folder("optimal");
+  const auto result = run({"plan", "--profile", "min-peak", "--time", "2", "--rate", "250", "--format", "json"});
+  REQUIRE(result.status == 0);
+  CHECK(result.err.empty());  // the JSON carries the report
+  const auto plan = nlohmann::json::parse(result.out).at("plan");
+  CHECK(plan.at("profile") == "min-peak");
+  CHECK(plan.at("duration").get<double>() == 2);
+  const auto& optimal = plan.at("optimal");
+  CHECK(optimal.at("family") == "steps");
+  CHECK(optimal.at("control_rate_hz").get<double>() == 250);
+  // Within 0.5 % of the rigid floor 4 J |dtheta| / T^2 = 0.62741 N m, never below it (0.629105 N m at 1000 Hz).
+  const double floor = optimal.at("rigid_floor").get<double>();
+  CHECK(floor == Approx(0.62741).epsilon(1e-5));
+  CHECK(plan.at("peak_torque").get<double>() >= floor);
+  CHECK(plan.at("peak_torque").get<double>() <= 1.005 * floor);
+  const auto& residuals = optimal.at("residuals");
+  REQUIRE(residuals.size() == 6);
+  const std::vector<double> errors{-0.2, -0.1, -0.05, 0.05, 0.1, 0.2};
+  for (std::size_t k = 0; k < 6; ++k) {
+    CHECK(residuals[k].at("frequency_error").get<double>() == errors[k]);
+    CHECK(residuals[k].at("percent").get<double>() > 1);  // the plain optimum is fragile: never hidden
+  }
+  const auto to_file = run({"plan", "--profile", "min-peak", "--time", "2", "--rate", "250", "-o", folder + "/mp.csv"});
+  REQUIRE(to_file.status == 0);
+  CHECK(to_file.err.empty());
+  CHECK_THAT(to_file.out, Catch::Matchers::Contains("min-peak, steps family at 250 Hz: T = 2 s"));
+  CHECK(parse_csv(cli_test::read_file(folder + "/mp.csv")).rows.size() == 501);  // t = k / 250, k = 0..500
+}
+
+TEST_CASE("plan --profile min-time, robust: the residual within the tolerance at the errors inside the band") {
+  const auto result = run({"plan", "--profile", "min-time", "--torque-limit", "1", "--rate", "200", "--band", "0.15",
+                           "--tolerance", "0.05", "--format", "json"});
+  REQUIRE(result.status == 0);
+  const auto document = nlohmann::json::parse(result.out);
+  const auto& optimal = document.at("plan").at("optimal");
+  CHECK(optimal.at("band").get<double>() == 0.15);
+  for (const auto& residual : optimal.at("residuals")) {
+    const double error = residual.at("frequency_error").get<double>(), percent = residual.at("percent").get<double>();
+    // +-5 % and +-10 % lie in the band: <= 5 % (+ 1e-6, the LP's active cuts); +-20 % lie outside, unbounded.
+    if (std::abs(error) <= 0.15) CHECK(percent <= 5 * (1 + 1e-6));
+  }
+}
+
+TEST_CASE("simulate --profile min-time: CVODE's independent integration ends at rest; the actuator limit is tau_max") {
+  const auto result = run({"simulate", "--profile", "min-time", "--torque-limit", "1", "--rate", "500", "--settle",
+                           "0.5", "--format", "json"});
+  REQUIRE(result.status == 0);
+  const auto json = nlohmann::json::parse(result.out);
+  CHECK(json.at("plan").at("duration").get<double>() == Approx(1.588).margin(0.004));  // a 2 ms period
+  const auto& residual = json.at("residual");
+  // The plan is rest-to-rest on the nominal plant: CVODE (rtol 1e-10, docs/simulation.md) leaves less than 1e-6 of
+  // the 0.017 deflection it reaches during the move.
+  CHECK(residual.at("max_deflection").get<double>() < 1e-6 * residual.at("peak_deflection_during_move").get<double>());
+  CHECK(residual.at("saturated_samples").get<int>() == 0);  // the plan never exceeds the limit it was found under
+}
+#endif
