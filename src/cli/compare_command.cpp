@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <flexarm/optimization/compare.hpp>
@@ -36,8 +37,10 @@ std::string text_table(const opt::Comparison& comparison, const ModalModel<doubl
          "\nresidual: max_i A_i / (4 tau_ref |phi_i'(0)| / omega_i^2) in %, A_i the mode's amplitude after the move "
          "(Duhamel), tau_ref = " +
          printf_string("%g", comparison.reference_torque) + " N m; +-e: the worse of both signs\n";
+  int width = 36;  // the labels' column: as wide as the longest
+  for (const auto& row : comparison.methods) width = std::max(width, static_cast<int>(row.label.size()));
   char line[512];
-  std::snprintf(line, sizeof line, "%-36s %9s %9s %9s %7s %10s", "method", "T [s]", "peak", "rms", "/floor",
+  std::snprintf(line, sizeof line, "%-*s %9s %9s %9s %7s %10s", width, "method", "T [s]", "peak", "rms", "/floor",
                 "nominal %");
   out += line;
   for (const double e : comparison.frequency_errors) {
@@ -46,8 +49,8 @@ std::string text_table(const opt::Comparison& comparison, const ModalModel<doubl
   }
   out += "\n";
   for (const auto& row : comparison.methods) {
-    std::snprintf(line, sizeof line, "%-36s %9.4f %9.4f %9.4f %7.3f %10.3g", row.label.c_str(), row.duration, row.peak,
-                  row.rms, row.floor_ratio, row.residual);
+    std::snprintf(line, sizeof line, "%-*s %9.4f %9.4f %9.4f %7.3f %10.3g", width, row.label.c_str(), row.duration,
+                  row.peak, row.rms, row.floor_ratio, row.residual);
     out += line;
     for (const double value : row.residual_at) out += printf_string(" %9.3g", value);
     out += "\n";
@@ -137,6 +140,11 @@ void add_compare_options(CLI::App& app, CompareCommandOptions& options) {
   app.add_option("--tolerance", options.tolerance,
                  "robust minimum time: residual tolerance, fraction of the unshaped bang-bang's (default 0.05)")
       ->check(positive)->type_name("X");
+  app.add_option("--family", options.family,
+                 "the LPs' family: smooth (default, a B-spline) or steps (the torque held over each period of --rate)")
+      ->check(CLI::IsMember({"smooth", "steps"}))->type_name("NAME");
+  app.add_option("--rate", options.rate, "steps family: the control rate [Hz] (default 1000)")
+      ->check(positive)->type_name("HZ");
   app.add_option("--curves", options.curves, "residual vs frequency error (-30 % .. +30 %) per method, CSV")
       ->type_name("FILE.csv");
 }
@@ -158,6 +166,8 @@ void run_compare(const CommonOptions& common, const CompareCommandOptions& optio
     compare.torque_limit = options.torque_limit.value_or(1.0);
   compare.family.intervals = options.intervals;
   compare.band = options.band;
+  if (options.family == "steps") compare.torque_family = opt::TorqueFamily::steps;
+  compare.control_rate = options.rate;
   compare.tolerance = options.tolerance;
   if (!options.methods.empty()) {
     compare.methods.clear();

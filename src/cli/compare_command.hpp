@@ -24,6 +24,8 @@ struct CompareCommandOptions {
   int intervals = 32;                  ///< --intervals: B-spline knot intervals of the LPs
   double band = 0.15;                  ///< --band: robust minimum time's +-band
   double tolerance = 0.05;             ///< --tolerance: its fraction of the unshaped envelope
+  std::string family = "smooth";       ///< --family: the LPs' family, smooth or steps
+  double rate = 1000;                  ///< --rate: the steps family's control rate [Hz]
   std::string curves;                  ///< --curves FILE.csv
 };
 

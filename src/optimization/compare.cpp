@@ -188,12 +188,16 @@ Comparison compare_methods(const ModalModel<double>& model, const RestToRestAngl
         MinimumTimeOptions search;
         search.torque_limit = comparison.torque_limit;
         search.family = options.family;
+        search.torque_family = options.torque_family;
+        search.control_rate = options.control_rate;
         const MinimumTimeResult result = minimum_time_plan(model, move, search);
         optimum = result.best;
         optimum_solves = result.lp_solves;
       } else {
         MinimumPeakOptions lp;
         lp.family = options.family;
+        lp.torque_family = options.torque_family;
+        lp.control_rate = options.control_rate;
         optimum = minimum_peak_plan(model, move.with_duration(comparison.duration), lp);
         optimum_solves = optimum->lp_solves;
       }
@@ -207,6 +211,10 @@ Comparison compare_methods(const ModalModel<double>& model, const RestToRestAngl
     row.method = method;
     row.key = method_key(method);
     row.label = method_label(method, n);
+    const bool optimised = method == ComparedMethod::minimum_peak || method == ComparedMethod::minimum_time ||
+                           method == ComparedMethod::robust_minimum_time;
+    if (optimised && options.torque_family == TorqueFamily::steps)
+      row.label += ", steps at " + detail::format_value(options.control_rate) + " Hz";
     std::optional<Plan<double>> plan;
     std::optional<PiecewiseConstantTorque<double>> shaped;
     auto fixed_shape = [&](auto make) {
@@ -242,6 +250,8 @@ Comparison compare_methods(const ModalModel<double>& model, const RestToRestAngl
           MinimumTimeOptions search;
           search.torque_limit = comparison.torque_limit;
           search.family = options.family;
+          search.torque_family = options.torque_family;
+          search.control_rate = options.control_rate;
           search.robustness = band;
           const MinimumTimeResult result = minimum_time_plan(model, move, search);
           plan = result.best.plan;
@@ -249,6 +259,8 @@ Comparison compare_methods(const ModalModel<double>& model, const RestToRestAngl
         } else {
           MinimumPeakOptions lp;
           lp.family = options.family;
+          lp.torque_family = options.torque_family;
+          lp.control_rate = options.control_rate;
           lp.robustness = band;
           const MinimumPeakResult result = minimum_peak_plan(model, move.with_duration(comparison.duration), lp);
           plan = result.plan;

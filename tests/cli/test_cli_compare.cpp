@@ -1,6 +1,7 @@
 // flexarm compare and plan --profile, end to end (the built binary). Fast methods only, or LPs on 16 intervals.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
@@ -35,6 +36,24 @@ TEST_CASE("compare --time: a table of peaks, and the curves as CSV") {
   const auto csv = cli_test::parse_csv(cli_test::read_file(folder + "/c.csv"));
   CHECK(csv.header == std::vector<std::string>{"frequency_error", "polynomial", "zv", "ei"});
   CHECK(csv.rows.size() == 61);
+}
+
+TEST_CASE("compare --family steps: the optimised methods as torque steps at --rate") {
+  const auto result = run({"compare", "--format", "json", "--torque-limit", "1", "--family", "steps", "--rate", "500",
+                           "--methods", "minimum-time,zvd"});
+  REQUIRE(result.status == 0);
+  const auto json = nlohmann::json::parse(result.out);
+  const auto& methods = json.at("comparison").at("methods");
+  REQUIRE(methods.size() == 2);
+  CHECK(methods[0].at("label") == "minimum time (LP), steps at 500 Hz");
+  CHECK(methods[1].at("label") == "ZVD-shaped bang-bang");  // not an LP: unchanged
+  // A whole number of 2 ms periods, no shorter than the 1 kHz optimum 1.588 s (docs/optimal_profiles.md), which
+  // can reproduce every 500 Hz torque, and well below the smooth family's 1.7029 s.
+  const double T = methods[0].at("duration").get<double>();
+  CHECK(std::abs(T * 500 - std::round(T * 500)) < 1e-9);
+  CHECK(T >= 1.588 - 1e-12);
+  CHECK(T < 1.6);
+  CHECK(methods[0].at("peak_torque").get<double>() <= 1 + 1e-9);
 }
 
 TEST_CASE("compare: usage errors on one line, exit 2") {

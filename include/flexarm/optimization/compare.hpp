@@ -62,6 +62,10 @@ struct CompareOptions {
     f.intervals = 32;
     return f;
   }();
+  /// The family the three optimised methods are sought in; steps: the torque held over each period of
+  /// control_rate [Hz] (docs/optimal_profiles.md).
+  TorqueFamily torque_family = TorqueFamily::smooth;
+  double control_rate = 1000;
   /// Robust minimum time: band and tolerance, the latter as a fraction of the unshaped bang-bang's envelope under
   /// tau_ref (unshaped_bang_bang_tolerance()).
   double band = 0.15;
