@@ -22,12 +22,14 @@ std::string applies_only(const char* flag) {
   return std::string(flag) + " applies only to --profile min-peak or min-time";
 }
 
+#ifdef FLEXARM_OPTIMIZATION_HAS_COMPARE
 /// sqrt(1/T int tau^2), by the quadrature on panels that end at the plan's breakpoints.
 double rms_torque(const Plan<double>& plan) {
   const DuhamelQuadrature rule(plan.duration(), plan.breakpoints(), 400);
   const Eigen::VectorXd values = rule.sample([&plan](double t) { return plan.torque(t); });
   return std::sqrt(rule.weights().dot(values.cwiseAbs2()) / plan.duration());
 }
+#endif
 
 }  // namespace
 
