@@ -332,8 +332,8 @@ TEST_CASE("the optimal profiles (docs/optimal_profiles.md): flags out of place o
       {{"plan", "--profile", "min-peak", "--time", "0.5", "--band", "0.15", "--tolerance", "0.01", "--rate", "200"}, 1,
        {"robustness band and tolerance", "smallest feasible duration is"}},
   };
-  // With -o too (no file created or truncated), except the rate-limited search (1 s a run).
-  for (const auto& bad : cases) check_bad(bad, folder, &bad != &cases[cases.size() - 2]);
+  // With -o too (no file created or truncated), except the two slow searches (about 1 s a run).
+  for (const auto& bad : cases) check_bad(bad, folder, &bad < &cases[cases.size() - 2]);
 }
 #endif
 

@@ -41,8 +41,8 @@ TEST_CASE("plan --profile min-time --family steps: the CSV of every plan, ending
                              Catch::Matchers::Contains("-20 %") && Catch::Matchers::Contains("+5 %"));
 }
 
-TEST_CASE("plan --profile min-peak --format json: the summary's optimum and its residuals; -o puts the report on "
-          "stdout") {
+TEST_CASE("plan --profile min-peak --format json: the summary's optimum and its residuals, and -o puts the report "
+          "on stdout") {
   const std::string folder = cli_test::scratch_folder("optimal");
   const auto result = run({"plan", "--profile", "min-peak", "--time", "2", "--rate", "250", "--format", "json"});
   REQUIRE(result.status == 0);
@@ -86,7 +86,7 @@ TEST_CASE("plan --profile min-time, robust: the residual within the tolerance at
   }
 }
 
-TEST_CASE("simulate --profile min-time: CVODE's independent integration ends at rest; the actuator limit is tau_max") {
+TEST_CASE("simulate --profile min-time: CVODE's independent integration ends at rest, the actuator limit is tau_max") {
   const auto result = run({"simulate", "--profile", "min-time", "--torque-limit", "1", "--rate", "500", "--settle",
                            "0.5", "--format", "json"});
   REQUIRE(result.status == 0);
