@@ -140,7 +140,7 @@ std::string optimal_report_text(const OptimalReport& report) {
   if (report.band)
     text += printf_string("  robust: residual <= %g of the unshaped envelope", *report.tolerance) +
             printf_string(" for every frequency error in +-%g %%\n", 100 * *report.band);
-  text += "  search: " + std::to_string(report.lp_solves) + " LPs" + printf_string(" in %.3g s\n", report.seconds);
+  text += "  search: " + std::to_string(report.lp_solves) + (report.lp_solves == 1 ? " LP" : " LPs") + printf_string(" in %.3g s\n", report.seconds);
   text += "  residual, every frequency off by:";
   for (const auto& [error, percent] : report.residuals) text += printf_string(" %+7.0f %%", 100 * error);
   text += "\n  % of the unshaped envelope:       ";
