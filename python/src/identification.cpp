@@ -88,6 +88,7 @@ IdentifiedModel identify_with(const DoubleArray& t, const DoubleArray& tau, cons
   options.estimate = choice<SpectralEstimate>("estimate", estimate,
                                               {{"automatic", SpectralEstimate::automatic},
                                                {"periodic", SpectralEstimate::periodic},
+                                               {"whole_record", SpectralEstimate::whole_record},
                                                {"welch", SpectralEstimate::welch}});
   options.period = period;
   options.dropped_periods = dropped_periods;
@@ -159,7 +160,7 @@ void bind_identification(py::module_& module) {
       .def_readonly("residual_compliance_sigma", &IdentifiedModel::residual_compliance_sigma, "[rad/(N m)]")
       .def_readonly("weighted_residual", &IdentifiedModel::weighted_residual, "chi^2 per degree of freedom.")
       .def_readonly("degrees_of_freedom", &IdentifiedModel::degrees_of_freedom, "Of the weighted residual.")
-      .def_readonly("periodic", &IdentifiedModel::periodic, "The averaged-period estimate (else Welch).")
+      .def_readonly("periodic", &IdentifiedModel::periodic, "The averaged-period estimate (else the whole record or Welch).")
       .def_readonly("averages", &IdentifiedModel::averages, "Periods (or segments) averaged.")
       .def_readonly("resolution_hz", &IdentifiedModel::resolution_hz, "[Hz]")
       .def_property_readonly(
@@ -180,7 +181,7 @@ void bind_identification(py::module_& module) {
              "         dropped_periods=1, welch_segment=0, max_modes=12, max_evaluations=2000, tip_sensor='none',\n"
              "         tip=None) -> IdentifiedModel\n\n"
              "Fits the held collocated modal model to uniformly sampled data: tau[k] held on [t_k, t_k + h),\n"
-             "theta_c[k] measured at t_k. estimate: 'automatic', 'periodic' or 'welch'; tip_sensor: 'none',\n"
+             "theta_c[k] measured at t_k. estimate: 'automatic', 'periodic', 'whole_record' or 'welch'; tip_sensor: 'none',\n"
              "'angle' or 'acceleration' (with `tip`). Raises InvalidInput for bad data or options,\n"
              "IdentificationError when the fit fails.");
 }

@@ -60,8 +60,7 @@ std::string identified_text(const IdentifiedModel& id, const std::string& source
   const ModalModel<double>& m = id.model;
   std::string text = "identified from " + source + ": " + std::to_string(m.modes()) + " modes, band " +
                      printf_string("%g", low_hz) + "-" + printf_string("%g Hz", high_hz) + ", " +
-                     (id.periodic ? std::to_string(id.averages) + " periods averaged"
-                                  : std::to_string(id.averages) + " Welch segments") +
+                     estimate_summary(id) +
                      ", resolution " + printf_string("%g Hz", id.resolution_hz) + "\n";
   text += "J = " + with_sigma(m.total_inertia(), id.total_inertia_sigma) + " kg m^2   (+- one standard uncertainty)\n";
   const bool tip = m.has_tip_gains();
@@ -126,7 +125,7 @@ std::string identified_json(const IdentifiedModel& id, const std::string& source
       {"fit",
        {{"weighted_residual", id.weighted_residual},
         {"degrees_of_freedom", id.degrees_of_freedom},
-        {"estimate", id.periodic ? "periodic" : "welch"},
+        {"estimate", estimate_name(id.estimate)},
         {"averages", id.averages},
         {"resolution_hz", id.resolution_hz},
         {"residual_compliance", id.residual_compliance},

@@ -2,7 +2,7 @@
 # (Eigen's unsupported FFT and Levenberg-Marquardt, both part of the Eigen the core already uses). Its own target,
 # so that the header-only core stays as it is.
 add_library(flexarm_identification STATIC
-  excitation.cpp zoh_response.cpp spectrum.cpp modal_fit.cpp mode_search.cpp identify.cpp model_yaml.cpp)
+  excitation.cpp zoh_response.cpp spectrum.cpp whole_record.cpp modal_fit.cpp tip_fit.cpp mode_search.cpp identify.cpp model_yaml.cpp)
 add_library(flexarm::identification ALIAS flexarm_identification)
 set_target_properties(flexarm_identification PROPERTIES EXPORT_NAME identification POSITION_INDEPENDENT_CODE ON)
 target_compile_features(flexarm_identification PUBLIC cxx_std_17)

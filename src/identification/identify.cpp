@@ -85,6 +85,11 @@ detail::LineSpectrum spectrum_of(const detail::Record& record, std::size_t sampl
             ">= the line spacing 1 / period = " + format_value(1 / (*period * h)) + " Hz");
     return detail::periodic_spectrum(record, *period, options.dropped_periods, options.low_hz, options.high_hz);
   }
+  if (options.estimate != SpectralEstimate::welch) {
+    require(options.low_hz >= 1 / (static_cast<double>(samples) * h) * (1 - 1e-9), "low_hz", options.low_hz,
+            ">= the line spacing 1 / duration = " + format_value(1 / (static_cast<double>(samples) * h)) + " Hz");
+    return detail::whole_record_spectrum(record, options.low_hz, options.high_hz);
+  }
   const int segment = options.welch_segment > 0 ? options.welch_segment : static_cast<int>(2 * samples / 9);
   require(segment >= 16 && static_cast<std::size_t>(segment) <= samples / 2, "welch_segment", segment,
           "16 to " + std::to_string(samples / 2) + " samples (at least 3 segments)");
@@ -109,6 +114,26 @@ FrequencyResponse measured_response(const detail::LineSpectrum& s, const detail:
 
 }  // namespace
 
+const char* estimate_name(SpectralEstimate estimate) {
+  switch (estimate) {
+    case SpectralEstimate::periodic: return "periodic";
+    case SpectralEstimate::whole_record: return "whole record";
+    case SpectralEstimate::welch: return "welch";
+    case SpectralEstimate::automatic: break;
+  }
+  return "automatic";
+}
+
+std::string estimate_summary(const IdentifiedModel& identified) {
+  switch (identified.estimate) {
+    case SpectralEstimate::periodic: return std::to_string(identified.averages) + " periods averaged";
+    case SpectralEstimate::whole_record: return "one whole record";
+    case SpectralEstimate::welch:
+    case SpectralEstimate::automatic: break;
+  }
+  return std::to_string(identified.averages) + " Welch segments";
+}
+
 IdentifiedModel identify(const std::vector<double>& t, const std::vector<double>& tau,
                          const std::vector<double>& theta_c, const IdentificationOptions& options) {
   validate(t, tau, theta_c, options);
@@ -129,7 +154,7 @@ IdentifiedModel identify(const std::vector<double>& t, const std::vector<double>
               std::to_string(spectrum.size()) + " of " + format_value(spectrum.resolution_hz) +
               " Hz): widen the band, lengthen the period, or excite it");
 
-  detail::ModalFitter fitter(spectrum, spectrum.clamped, spectrum.periodic);
+  detail::ModalFitter fitter(spectrum, spectrum.clamped, spectrum.periodic || spectrum.whole_record);
   const detail::SearchSettings settings{options.low_hz, options.high_hz, options.max_modes, options.max_evaluations};
   detail::ModalFit fit = detail::search_modes(fitter, spectrum, settings, warnings);
   // The final weights: the output error's own scatter from period to period, for the model found.

@@ -14,9 +14,10 @@ namespace {
 using Complex = std::complex<double>;
 using ComplexMatrix = Eigen::MatrixXcd;
 
-constexpr double kLargestDamping = 0.9;  // the fit's damping stays an underdamped mode's
-
-int linear_count(int modes, bool transient) { return 2 + modes + (transient ? 1 + 2 * modes : 0); }
+/// 1/J, g_i^2, D, then with transients: the rigid step, two per mode, and (whole record) the rigid velocity step.
+int linear_count(const LineSpectrum& s, int modes, bool transient) {
+  return 2 + modes + (transient ? 1 + 2 * modes + (s.whole_record ? 1 : 0) : 0);
+}
 
 /// Column of mode i's gain, and of its first transient coefficient, in the linear block.
 int gain_column(int i) { return 1 + i; }
@@ -41,16 +42,18 @@ void fill_mode(ComplexMatrix& basis, const LineSpectrum& s, int modes, int i, do
 ComplexMatrix make_basis(const LineSpectrum& s, const std::vector<double>& omega, const std::vector<double>& zeta,
                          bool transient) {
   const int n = static_cast<int>(omega.size());
-  ComplexMatrix basis(static_cast<Eigen::Index>(s.size()), linear_count(n, transient));
+  ComplexMatrix basis(static_cast<Eigen::Index>(s.size()), linear_count(s, n, transient));
   for (std::size_t k = 0; k < s.size(); ++k) {
     const auto row = static_cast<Eigen::Index>(k);
     const Complex z = s.shift[k];
     basis(row, 0) = held_rigid_response(z, s.sample_period) * s.input[k];
     basis(row, 1 + n) = z * s.input[k];  // the held compliance D z^-1
-    // The rigid motion's leakage: only a step of theta across the window, c / (1 - z^-1) (a slow drift, e.g.
-    // under friction). Its velocity step, c' / (1 - z^-1)^2, is left out: at the band's lowest lines, where a
-    // Schroeder multisine's phase barely turns, it would mimic 1/J.
+    // The rigid motion's leakage: a step of theta across the window, c / (1 - z^-1) (a slow drift, e.g. under
+    // friction). Its velocity step, c' / (1 - z^-1)^2, only for a whole record (any excitation, where the
+    // joint ends moving): at the lowest lines of averaged multisine periods, whose phase barely turns, it
+    // would mimic 1/J.
     if (transient) basis(row, 2 + n) = 1.0 / (1.0 - z);
+    if (transient && s.whole_record) basis(row, basis.cols() - 1) = 1.0 / ((1.0 - z) * (1.0 - z));
   }
   for (int i = 0; i < n; ++i)
     fill_mode(basis, s, n, i, omega[static_cast<std::size_t>(i)], zeta[static_cast<std::size_t>(i)], transient);
@@ -76,31 +79,6 @@ void set_linear_parameters(ModalFit& fit, const Eigen::VectorXd& p) {
   fit.transient = p.tail(p.size() - 2 - n);
 }
 
-/// Stacks the real and imaginary parts of weighted complex rows.
-Eigen::MatrixXd real_rows(const ComplexMatrix& m, const Eigen::VectorXd& w) {
-  Eigen::MatrixXd out(2 * m.rows(), m.cols());
-  for (Eigen::Index k = 0; k < m.rows(); ++k) {
-    out.row(2 * k) = w(k) * m.row(k).real();
-    out.row(2 * k + 1) = w(k) * m.row(k).imag();
-  }
-  return out;
-}
-
-/// (A^T A)^-1 through the SVD of the column-scaled A (directions the data do not fix get a huge variance).
-Eigen::MatrixXd inverse_normal_matrix(const Eigen::MatrixXd& a) {
-  Eigen::VectorXd scale = a.colwise().norm().transpose();
-  for (Eigen::Index j = 0; j < scale.size(); ++j)
-    if (!(scale(j) > 0)) scale(j) = 1;
-  const Eigen::MatrixXd scaled = a * scale.cwiseInverse().asDiagonal();
-  const Eigen::BDCSVD<Eigen::MatrixXd> svd(scaled, Eigen::ComputeThinV);
-  Eigen::VectorXd s = svd.singularValues();
-  const double floor = 1e-13 * s.maxCoeff();
-  for (Eigen::Index j = 0; j < s.size(); ++j) s(j) = std::max(s(j), floor);
-  const Eigen::MatrixXd& v = svd.matrixV();
-  const Eigen::MatrixXd inner = v * s.array().square().inverse().matrix().asDiagonal() * v.transpose();
-  return scale.cwiseInverse().asDiagonal() * inner * scale.cwiseInverse().asDiagonal();
-}
-
 /// The LM problem: x = (ln omega, ln zeta, linear parameters), residuals Re/Im of w (Y - B p).
 struct Problem : Eigen::DenseFunctor<double> {
   const LineSpectrum& s;
@@ -111,7 +89,8 @@ struct Problem : Eigen::DenseFunctor<double> {
 
   Problem(const LineSpectrum& spectrum, const Channel& ch, const Eigen::VectorXd& weights, int modes,
           bool with_transient)
-      : DenseFunctor<double>(2 * modes + linear_count(modes, with_transient), 2 * static_cast<int>(spectrum.size())),
+      : DenseFunctor<double>(2 * modes + linear_count(spectrum, modes, with_transient),
+                             2 * static_cast<int>(spectrum.size())),
         s(spectrum),
         channel(ch),
         w(weights),
@@ -171,6 +150,31 @@ struct Problem : Eigen::DenseFunctor<double> {
 };
 
 }  // namespace
+
+/// Stacks the real and imaginary parts of weighted complex rows.
+Eigen::MatrixXd real_rows(const ComplexMatrix& m, const Eigen::VectorXd& w) {
+  Eigen::MatrixXd out(2 * m.rows(), m.cols());
+  for (Eigen::Index k = 0; k < m.rows(); ++k) {
+    out.row(2 * k) = w(k) * m.row(k).real();
+    out.row(2 * k + 1) = w(k) * m.row(k).imag();
+  }
+  return out;
+}
+
+/// (A^T A)^-1 through the SVD of the column-scaled A (directions the data do not fix get a huge variance).
+Eigen::MatrixXd inverse_normal_matrix(const Eigen::MatrixXd& a) {
+  Eigen::VectorXd scale = a.colwise().norm().transpose();
+  for (Eigen::Index j = 0; j < scale.size(); ++j)
+    if (!(scale(j) > 0)) scale(j) = 1;
+  const Eigen::MatrixXd scaled = a * scale.cwiseInverse().asDiagonal();
+  const Eigen::BDCSVD<Eigen::MatrixXd> svd(scaled, Eigen::ComputeThinV);
+  Eigen::VectorXd s = svd.singularValues();
+  const double floor = 1e-13 * s.maxCoeff();
+  for (Eigen::Index j = 0; j < s.size(); ++j) s(j) = std::max(s(j), floor);
+  const Eigen::MatrixXd& v = svd.matrixV();
+  const Eigen::MatrixXd inner = v * s.array().square().inverse().matrix().asDiagonal() * v.transpose();
+  return scale.cwiseInverse().asDiagonal() * inner * scale.cwiseInverse().asDiagonal();
+}
 
 double ModalFit::reduced_cost() const {
   const int dof = residuals - parameters();
@@ -331,72 +335,6 @@ std::vector<double> ModalFitter::residual_power(const ModalFit& fit) const {
   for (std::size_t k = 0; k < out.size(); ++k)
     out[k] = std::norm(w(static_cast<Eigen::Index>(k)) * (channel_.output[k] - model(static_cast<Eigen::Index>(k))));
   return out;
-}
-
-TipFit fit_tip(const LineSpectrum& s, const Channel& tip, const ModalFit& poles, bool acceleration) {
-  const int n = poles.modes();
-  // Columns: 1/J, p_i, D (angle only), then the transient terms of the rigid motion (angle) and of each mode.
-  const int rigid_transients = acceleration ? 0 : 1;
-  const int first_transient = 1 + n + (acceleration ? 0 : 1);
-  const int columns = first_transient + (s.periodic ? rigid_transients + 2 * n : 0);
-  ComplexMatrix basis(static_cast<Eigen::Index>(s.size()), columns);
-  std::vector<HeldMode> modes;
-  modes.reserve(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i)
-    modes.emplace_back(poles.omega[static_cast<std::size_t>(i)],
-                       std::min(poles.zeta[static_cast<std::size_t>(i)], kLargestDamping), s.sample_period);
-  for (std::size_t k = 0; k < s.size(); ++k) {
-    const auto row = static_cast<Eigen::Index>(k);
-    const Complex z = s.shift[k], u = s.input[k];
-    basis(row, 0) = (acceleration ? z : held_rigid_response(z, s.sample_period)) * u;
-    for (int i = 0; i < n; ++i) {
-      const HeldMode& m = modes[static_cast<std::size_t>(i)];
-      const double omega = poles.omega[static_cast<std::size_t>(i)],
-                   zeta = std::min(poles.zeta[static_cast<std::size_t>(i)], kLargestDamping);
-      basis(row, 1 + i) = acceleration
-                              ? (z - 2 * zeta * omega * m.deflection_rate(z) - omega * omega * m.deflection(z)) * u
-                              : m.deflection(z) * u;
-    }
-    if (!acceleration) basis(row, 1 + n) = z * u;
-    if (s.periodic) {
-      int column = first_transient;
-      if (!acceleration) basis(row, column++) = 1.0 / (1.0 - z);
-      for (int i = 0; i < n; ++i) {
-        const Complex inverse = 1.0 / modes[static_cast<std::size_t>(i)].denominator(z);
-        basis(row, column++) = inverse;
-        basis(row, column++) = z * inverse;
-      }
-    }
-  }
-  // Two passes: weights from the measured ratio, then from the fitted tip response.
-  Eigen::VectorXd p, w(static_cast<Eigen::Index>(s.size()));
-  Eigen::MatrixXd a;
-  Eigen::VectorXd b(2 * static_cast<Eigen::Index>(s.size()));
-  for (int pass = 0; pass < 2; ++pass) {
-    for (std::size_t k = 0; k < s.size(); ++k) {
-      const auto row = static_cast<Eigen::Index>(k);
-      const Complex g =
-          pass == 0
-              ? tip.output[k] / s.input[k]
-              : Complex(basis.row(row).head(first_transient) * p.head(first_transient).cast<Complex>()) / s.input[k];
-      const double output = tip.output_variance[k], input = std::norm(g) * s.input_variance[k];
-      const double variance = output + input - 2 * std::real(std::conj(g) * tip.cross_variance[k]);
-      w(row) = 1 / std::sqrt(0.5 * std::max(variance, 0.1 * std::max(output, input)));
-      b(2 * row) = w(row) * tip.output[k].real();
-      b(2 * row + 1) = w(row) * tip.output[k].imag();
-    }
-    a = real_rows(basis, w);
-    Eigen::VectorXd scale = a.colwise().norm().transpose();
-    for (Eigen::Index j = 0; j < scale.size(); ++j)
-      if (!(scale(j) > 0)) scale(j) = 1;
-    p = (a * scale.cwiseInverse().asDiagonal()).colPivHouseholderQr().solve(b).cwiseQuotient(scale);
-  }
-  TipFit fit;
-  const double dof = static_cast<double>(b.size() - columns);
-  fit.reduced_cost = (b - a * p).squaredNorm() / std::max(1.0, dof);
-  fit.products = p.segment(1, n);
-  fit.covariance = inverse_normal_matrix(a).block(1, 1, n, n) * std::max(1.0, fit.reduced_cost);
-  return fit;
 }
 
 }  // namespace flexarm::identification::detail

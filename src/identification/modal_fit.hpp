@@ -37,8 +37,16 @@ struct TipFit {
   double reduced_cost = 0;
 };
 
+constexpr double kLargestDamping = 0.9;  ///< the fit's damping stays an underdamped mode's
+
+/// Stacks the real and imaginary parts of weighted complex rows.
+Eigen::MatrixXd real_rows(const Eigen::MatrixXcd& m, const Eigen::VectorXd& w);
+/// (A^T A)^-1 through the SVD of the column-scaled A (directions the data do not fix get a huge variance).
+Eigen::MatrixXd inverse_normal_matrix(const Eigen::MatrixXd& a);
+
 /// Angle: y_t = (1/J) R U + sum p_i M_i U + D z^-1 U + T. Acceleration (read at t_k^-, so the held torque is
-/// tau_(k-1)): y_t'' = z^-1 U / J + sum p_i (z^-1 - 2 zeta_i omega_i V_i - omega_i^2 M_i) U + T, V_i the held rate.
+/// tau_(k-1)): y_t'' = z^-1 U / J + sum p_i (z^-1 - 2 zeta_i omega_i V_i - omega_i^2 M_i) U + (r1 d + r2 d^2) U + T,
+/// V_i the held rate, d = 1 - z^-1: the modes above the fitted ones, whose acceleration does not fade with frequency.
 TipFit fit_tip(const LineSpectrum& spectrum, const Channel& tip, const ModalFit& poles, bool acceleration);
 
 class ModalFitter {

@@ -64,13 +64,14 @@ bool plausible(const ModalFit& fit) {
 }
 
 /// The resonances the measured |Y / U| shows: local maxima over +-3 lines, 10 standard deviations above the
-/// noise and 3 times above the lowest value within 20 lines on either side (the antiresonances of a collocated
+/// noise and 3 times above the lowest value within 20 lines (at least 2 Hz) on either side (the antiresonances of a collocated
 /// response lie between its resonances).
 std::vector<double> resonance_peaks(const ModalFitter& fitter, const LineSpectrum& s) {
   const Eigen::VectorXd w = fitter.weights(nullptr);
   const auto n = static_cast<std::ptrdiff_t>(s.size());
   std::vector<double> magnitude(s.size());
-  for (std::size_t k = 0; k < s.size(); ++k) magnitude[k] = std::abs(s.clamped.output[k] / s.input[k]);
+  for (std::size_t k = 0; k < s.size(); ++k)
+    magnitude[k] = std::abs(s.local_response.empty() ? s.clamped.output[k] / s.input[k] : s.local_response[k]);
   const auto extreme = [&](std::ptrdiff_t from, std::ptrdiff_t to, bool largest) {
     from = std::max<std::ptrdiff_t>(0, from);
     to = std::min(n, to);
@@ -80,12 +81,15 @@ std::vector<double> resonance_peaks(const ModalFitter& fitter, const LineSpectru
                   : std::min(v, magnitude[static_cast<std::size_t>(j)]);
     return v;
   };
+  // 20 lines, and at least 2 Hz on the fine lines of a whole record.
+  const auto reach = std::max<std::ptrdiff_t>(20, static_cast<std::ptrdiff_t>(std::ceil(2 / s.resolution_hz)));
   std::vector<double> peaks;
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     const auto at = static_cast<std::size_t>(k);
     const double sigma = std::sqrt(2.0) / (w(k) * std::abs(s.input[at]));  // w weighs each of Re and Im
     if (magnitude[at] < extreme(k - 3, k + 4, true) || magnitude[at] < 10 * sigma) continue;
-    const double left = k > 0 ? extreme(k - 20, k, false) : 0, right = k + 1 < n ? extreme(k + 1, k + 21, false) : 0;
+    const double left = k > 0 ? extreme(k - reach, k, false) : 0,
+                 right = k + 1 < n ? extreme(k + 1, k + reach + 1, false) : 0;
     if (magnitude[at] > 3 * std::max(left, right) && k > 0 && k + 1 < n) peaks.push_back(kTwoPi * s.frequency_hz[at]);
   }
   return peaks;
@@ -224,6 +228,9 @@ IdentifiedModel assemble(const LineSpectrum& s, const ModalFit& fit, const Ident
   result.weighted_residual = fit.reduced_cost();
   result.degrees_of_freedom = fit.residuals - fit.parameters();
   result.periodic = s.periodic;
+  result.estimate = s.periodic       ? SpectralEstimate::periodic
+                    : s.whole_record ? SpectralEstimate::whole_record
+                                     : SpectralEstimate::welch;
   result.averages = s.averages;
   result.resolution_hz = s.resolution_hz;
   result.response = std::move(response);

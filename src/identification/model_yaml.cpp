@@ -49,8 +49,7 @@ std::string to_parameter_yaml(const IdentifiedModel& identified, const std::stri
          "tau[k] acts\n";
   out << "# fit: weighted residual chi^2/dof = " << two_digits(identified.weighted_residual) << " ("
       << identified.degrees_of_freedom << " degrees of freedom), "
-      << (identified.periodic ? std::to_string(identified.averages) + " periods averaged"
-                              : std::to_string(identified.averages) + " Welch segments")
+      << estimate_summary(identified)
       << ", resolution " << format_value(identified.resolution_hz) << " Hz\n";
   for (const auto& warning : identified.warnings) out << "# warning: " << warning << "\n";
   out << "total_inertia: " << format_value(m.total_inertia()) << "  # kg m^2, +- "

@@ -30,18 +30,29 @@ struct Measurement {
   double encoder_step = 2 * M_PI / (1 << 18);  ///< an 18-bit encoder [rad]
   double angle_noise = 1e-5;                   ///< white, rms [rad], on theta_c and on the tip angle
   double torque_noise = 0.005;                 ///< white, rms, relative to the torque limit
+  double acceleration_noise = 0.01;            ///< white, rms [rad/s^2], on the tip acceleration (~1 mg at 1 m)
   unsigned seed = 1;
 };
 
 /// The plant's samples with no measurement noise, and how long CVODE took.
 struct CleanRecord {
-  std::vector<double> t, torque, clamped, tip;
+  std::vector<double> t, torque, clamped, tip, tip_acceleration;
   double seconds = 0;
 };
 
 struct Record {
-  std::vector<double> t, torque, clamped, tip;
+  std::vector<double> t, torque, clamped, tip, tip_acceleration;
 };
+
+/// y_t'' = theta'' + sum phi_i(l)/l delta_i'' of eqs. (2)-(3) and (5) at the state x under the torque tau.
+inline double tip_acceleration(const ModalModel<double>& plant, const Eigen::VectorXd& x, double tau) {
+  const int n = plant.modes();
+  const Eigen::ArrayXd omega = plant.frequencies().array();
+  const Eigen::ArrayXd deflection_acceleration = plant.input_gains().array() * tau -
+                                                 2 * plant.damping().array() * omega * x.tail(n).array() -
+                                                 omega.square() * x.segment(2, n).array();
+  return tau / plant.total_inertia() + plant.tip_gains().dot(deflection_acceleration.matrix());
+}
 
 /// The simulator's state from (theta, theta', delta, delta'): the one place the tests name its type.
 inline ArmState<double> plant_state(const Eigen::VectorXd& x, int modes) {
@@ -101,10 +112,13 @@ inline CleanRecord simulate_experiment(const ModalModel<double>& plant, const id
   out.t = excitation.times();
   out.torque = excitation.torque;
   Eigen::VectorXd x = Eigen::VectorXd::Zero(2 + 2 * n);
+  double previous_torque = 0;  // an accelerometer read at t_k, before tau_k acts, feels tau_(k-1)
   for (double tau : excitation.torque) {
     out.clamped.push_back(x(0) + plant.input_gains().dot(x.segment(2, n)));  // eq. (4), read before tau_k acts
     out.tip.push_back(x(0) + plant.tip_gains().dot(x.segment(2, n)));        // eq. (5)
+    out.tip_acceleration.push_back(tip_acceleration(plant, x, previous_torque - friction * x(1)));
     x = step.transition * x + step.input * tau;
+    previous_torque = tau;
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
@@ -142,6 +156,9 @@ inline CleanRecord simulate_experiment_restarting(const ModalModel<double>& plan
 /// The encoder and the torque record: theta_c quantised then white noise added; tau with white noise.
 inline Record measure(const CleanRecord& clean, double torque_limit, const Measurement& m = {}) {
   std::mt19937_64 generator(m.seed);
+  // Its own engine and distribution (which caches half of each normal pair): the other channels' noise stays.
+  std::mt19937_64 accelerometer(m.seed + 1000);
+  std::normal_distribution<double> accelerometer_unit(0, 1);
   std::normal_distribution<double> unit(0, 1);
   Record out;
   out.t = clean.t;
@@ -150,6 +167,8 @@ inline Record measure(const CleanRecord& clean, double torque_limit, const Measu
     out.clamped.push_back(std::round(clean.clamped[k] / m.encoder_step) * m.encoder_step +
                           m.angle_noise * unit(generator));
     out.tip.push_back(clean.tip[k] + m.angle_noise * unit(generator));
+    if (k < clean.tip_acceleration.size())
+      out.tip_acceleration.push_back(clean.tip_acceleration[k] + m.acceleration_noise * accelerometer_unit(accelerometer));
   }
   return out;
 }

@@ -6,6 +6,7 @@
 #include <flexarm/planner.hpp>
 #include <flexarm/simulation/laws.hpp>
 #include <flexarm/simulation/simulator.hpp>
+#include <random>
 #include <sstream>
 
 #include "experiment.hpp"
@@ -35,6 +36,7 @@ const testing::CleanRecord& clean_40s() {
 
 IdentifiedModel run_identification(const testing::Record& data, IdentificationOptions options = {}) {
   if (options.tip_sensor == TipSensor::angle) options.tip = data.tip;
+  if (options.tip_sensor == TipSensor::acceleration) options.tip = data.tip_acceleration;
   return identify(data.t, data.torque, data.clamped, options);
 }
 
@@ -75,6 +77,14 @@ Errors errors_of(const IdentifiedModel& id, const ModalModel<double>& truth, boo
   }
   e.text = out.str();
   return e;
+}
+
+/// The accuracy the identification must reach on these records: frequencies 2e-4, J 3e-3, |g| 5e-3, zeta 5e-2.
+void check_required_accuracy(const Errors& e) {
+  CHECK(e.frequency < 2e-4);
+  CHECK(e.inertia < 3e-3);
+  CHECK(e.gain < 5e-3);
+  CHECK(e.damping < 5e-2);
 }
 
 std::string all_warnings(const IdentifiedModel& id) {
@@ -178,10 +188,7 @@ TEST_CASE("identification of the 10-mode arm from a 40 s experiment") {
                          << "\n"
                          << all_warnings(id));
   // The requirement, and (second line) what a careful fit reaches here (measured about half of it).
-  CHECK(e.frequency < 2e-4);
-  CHECK(e.inertia < 3e-3);
-  CHECK(e.gain < 5e-3);
-  CHECK(e.damping < 5e-2);
+  check_required_accuracy(e);
   CHECK(e.frequency < 2e-5);
   CHECK(e.inertia < 6e-4);
   CHECK(e.gain < 5e-4);
@@ -195,6 +202,23 @@ TEST_CASE("identification of the 10-mode arm from a 40 s experiment") {
   REQUIRE(id.fitted.size() >= 6);
   CHECK(id.fitted[5].frequency / ten_mode_arm().frequencies()(5) == Approx(1).epsilon(0.02));
   CHECK(id.warnings.empty());
+}
+
+TEST_CASE("a tip accelerometer gives the tip gains too") {
+  // An accelerometer sees the modes the fit leaves out at full strength (their acceleration does not fade with
+  // frequency as their deflection does), so it is read over 1-40 Hz, well below the unfitted 7th mode; over
+  // 1-80 Hz the tip gains were measured up to 1.4e-3 off (docs/identification.md).
+  IdentificationOptions options;
+  options.tip_sensor = TipSensor::acceleration;
+  options.high_hz = 40;
+  const auto id = run_identification(testing::measure(clean_40s(), 1.0), options);
+  const Errors e = errors_of(id, ten_mode_arm().truncated(3), true);
+  WARN("tip accelerometer, 1-40 Hz: " << e.text << " chi2/dof " << id.weighted_residual << "\n" << all_warnings(id));
+  // The collocated values to the requirement; the tip gains to the angle sensor's 1e-3 (measured 1.8e-4 at
+  // worst); every value within 3 standard uncertainties.
+  check_required_accuracy(e);
+  CHECK(e.tip < 1e-3);
+  CHECK(e.worst_sigmas < 3);
 }
 
 TEST_CASE("a plan made with the identified model leaves the true plant at rest") {
@@ -226,10 +250,7 @@ TEST_CASE("robustness: a short experiment, ten times the noise, friction the mod
     const auto id = run_identification(testing::measure(clean, 1.0));
     const Errors e = errors_of(id, ten_mode_arm().truncated(3), false);
     WARN("10 s: " << e.text << " chi2/dof " << id.weighted_residual << "\n" << all_warnings(id));
-    CHECK(e.frequency < 2e-4);
-    CHECK(e.inertia < 3e-3);
-    CHECK(e.gain < 5e-3);
-    CHECK(e.damping < 5e-2);
+    check_required_accuracy(e);
     // Measured 3.5 sigma at worst (omega_2): 2.5 s periods leave a start-up transient that each period's own
     // leakage fit removes, which makes the noise estimate slightly optimistic near the resonances.
     CHECK(e.worst_sigmas < 4);
@@ -242,10 +263,7 @@ TEST_CASE("robustness: a short experiment, ten times the noise, friction the mod
     const auto id = run_identification(testing::measure(clean_40s(), 1.0, loud));
     const Errors e = errors_of(id, ten_mode_arm().truncated(3), false);
     WARN("noise x10: " << e.text << " chi2/dof " << id.weighted_residual << "\n" << all_warnings(id));
-    CHECK(e.frequency < 2e-4);
-    CHECK(e.inertia < 3e-3);
-    CHECK(e.gain < 5e-3);
-    CHECK(e.damping < 5e-2);
+    check_required_accuracy(e);
     CHECK(e.worst_sigmas < 3);
   }
   SECTION("viscous joint friction b = 0.02 N m s/rad (time constant J / b = 20 s)") {
@@ -255,10 +273,7 @@ TEST_CASE("robustness: a short experiment, ten times the noise, friction the mod
     WARN("friction: " << e.text << " chi2/dof " << id.weighted_residual << "\n" << all_warnings(id));
     // The model lacks the friction: the values stay within the requirement (J measured 1.7e-3 off, 3.9 sigma),
     // the uncertainties no longer cover it.
-    CHECK(e.frequency < 2e-4);
-    CHECK(e.inertia < 3e-3);
-    CHECK(e.gain < 5e-3);
-    CHECK(e.damping < 5e-2);
+    check_required_accuracy(e);
   }
 }
 
@@ -284,6 +299,26 @@ TEST_CASE("a band that misses a mode says so") {
     CHECK(warns(id, "mode 1"));
     CHECK(warns(id, "outside the band"));
   }
+}
+
+TEST_CASE("a random excitation: the whole record, its leakage fitted") {
+  // White torque, uniform in [-1, 1] N m and held, over 40 s: nothing repeats, the joint wanders off and ends
+  // moving. One DFT of the record with the transient terms of the fit gives no leakage bias at all.
+  Excitation random;
+  random.sample_rate = 1000;
+  random.period_samples = 40000;
+  random.periods = 1;
+  std::mt19937_64 generator(11);
+  std::uniform_real_distribution<double> level(-1, 1);
+  for (int k = 0; k < random.period_samples; ++k) random.torque.push_back(level(generator));
+  const auto data = testing::measure(testing::simulate_experiment(ten_mode_arm(), random), 1.0);
+  const auto id = run_identification(data);
+  REQUIRE(id.estimate == SpectralEstimate::whole_record);
+  const Errors e = errors_of(id, ten_mode_arm().truncated(3), false);
+  WARN("random 40 s, whole record: " << e.text << " chi2/dof " << id.weighted_residual << "\n" << all_warnings(id));
+  // The requirement of the periodic experiment holds; the uncertainties come from a local noise estimate.
+  check_required_accuracy(e);
+  CHECK(e.worst_sigmas < 3);
 }
 
 TEST_CASE("a record treated as not periodic: the Welch estimate is never silent") {

@@ -31,10 +31,14 @@ enum class TipSensor {
 };
 
 enum class SpectralEstimate {
-  automatic,  ///< periodic when the torque repeats (given or detected period), else Welch
-  periodic,   ///< averaged DFTs of whole periods, noise from period to period
-  welch,      ///< windowed H1 with coherence (any excitation; leakage biases lightly damped modes)
+  automatic,     ///< periodic when the torque repeats (given or detected period), else whole_record
+  periodic,      ///< averaged DFTs of whole periods, noise from period to period
+  whole_record,  ///< one DFT of the whole record, its leakage fitted (any excitation), noise from a local fit
+  welch,         ///< windowed H1 with coherence (any excitation; leakage biases lightly damped modes)
 };
+
+/// "periodic", "whole record" or "welch" ("automatic" for the request).
+const char* estimate_name(SpectralEstimate estimate);
 
 struct IdentificationOptions {
   int modes = 3;      ///< N: the lowest N fitted modes are reported
@@ -77,12 +81,16 @@ struct IdentifiedModel {
   /// chi^2 / degrees of freedom of the weighted residual: ~1 when the model explains the data to the noise.
   double weighted_residual = 0;
   int degrees_of_freedom = 0;
-  bool periodic = false;  ///< the averaged-period estimate (else Welch)
-  int averages = 0;       ///< periods (or segments) averaged
+  bool periodic = false;  ///< the averaged-period estimate
+  SpectralEstimate estimate = SpectralEstimate::periodic;  ///< the estimate used (never automatic)
+  int averages = 0;       ///< periods (or segments) averaged; 1 for the whole record
   double resolution_hz = 0;
   FrequencyResponse response;
   std::vector<std::string> warnings;  ///< modes poorly excited, too close, at or beyond the band edge, a poor fit
 };
+
+/// How the response was estimated: "4 periods averaged", "one whole record" or "7 Welch segments".
+std::string estimate_summary(const IdentifiedModel& identified);
 
 /// Identifies the modal model from uniformly sampled data: tau[k] is the torque held on [t_k, t_k + h),
 /// theta_c[k] the clamped angle measured at t_k before tau[k] acts.
