@@ -33,6 +33,13 @@ void bind_simulation(py::module_& module);
 void bind_optimization(py::module_& module);
 void bind_identification(py::module_& module);
 void bind_parameters(py::module_& module);
+void bind_shaping(py::module_& module);
+
+/// plan.torque(t) and plan.sample(t) (plan.cpp), also for the objects that carry a plan (the optimal results).
+py::object plan_torque(const Plan<double>& plan, const py::object& t);
+py::dict plan_sample(const Plan<double>& plan, const py::object& t);
+extern const char* const kTorqueDoc;
+extern const char* const kSampleDoc;
 
 /// A copy of the vector as a new 1-D array.
 py::array_t<double> to_array(const Eigen::VectorXd& vector);

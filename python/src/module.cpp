@@ -34,6 +34,7 @@ PYBIND11_MODULE(_flexarm, module) {
   bind_errors(module);
   bind_model(module);
   bind_plan(module);
+  bind_shaping(module);
   py::dict features;
   for (const char* name : {"simulation", "optimization", "identification", "parameters"}) features[name] = false;
   for (const OptionalPart& part : kBuiltParts) {

@@ -4,6 +4,7 @@
 
 #include "bindings.hpp"
 #include "flexarm/bang_coast_bang.hpp"
+#include "flexarm/torque_steps.hpp"
 
 template class flexarm::Plan<double>;
 template class flexarm::ModalModel<double>;
@@ -38,7 +39,7 @@ DoubleArray times_of(const py::object& t) {
   return times;
 }
 
-py::array_t<double> torque_of(const Plan<double>& plan, const py::object& t) {
+py::array_t<double> torque_array(const Plan<double>& plan, const py::object& t) {
   const DoubleArray times = times_of(t);
   py::array_t<double> out(std::vector<py::ssize_t>(times.shape(), times.shape() + times.ndim()));
   const double* in = times.data();
@@ -51,8 +52,14 @@ py::array_t<double> torque_of(const Plan<double>& plan, const py::object& t) {
   return out;
 }
 
-/// Every quantity of the plan at each time, keyed as the columns of `flexarm plan`'s CSV (and a few more).
-py::dict sample_of(const Plan<double>& plan, const py::object& t) {
+}  // namespace
+
+py::object plan_torque(const Plan<double>& plan, const py::object& t) {
+  if (is_array_like(t)) return torque_array(plan, t);
+  return py::float_(plan.torque(t.cast<double>()));
+}
+
+py::dict plan_sample(const Plan<double>& plan, const py::object& t) {
   const bool scalar = !is_array_like(t);
   const DoubleArray times = times_of(t);
   const std::vector<py::ssize_t> shape(times.shape(), times.shape() + times.ndim());
@@ -110,15 +117,18 @@ py::dict sample_of(const Plan<double>& plan, const py::object& t) {
   return result;
 }
 
-const char* kSampleDoc =
+const char* const kTorqueDoc =
+    "torque(t) -> float or numpy.ndarray\n\n"
+    "tau_d(t) [N m], zero outside [0, T] and for a non-finite t: a float for a float, an array of t's shape\n"
+    "for an array (or list), evaluated in C++ with the GIL released, bit for bit as the C++ Plan::torque().";
+
+const char* const kSampleDoc =
     "sample(t) -> dict\n\n"
     "Every quantity of the plan at time(s) t [s], keyed as the CSV columns of `flexarm plan`: t, tau, y, theta,\n"
     "theta_dot, theta_c, theta_c_dot, y_tip, delta, delta_dot, and also tau_dot, y_dot, theta_ddot, y_tip_dot,\n"
     "delta_ddot. For a float t the scalar quantities are floats; for an array t they are arrays of t's shape.\n"
     "delta, delta_dot and delta_ddot have one more axis, of length `modes` (shape t.shape + (modes,)).\n"
     "Outside [0, T] the plan holds its boundary state with zero torque; y_tip is NaN without tip gains.";
-
-}  // namespace
 
 RestToRest<double> rest_to_rest(double initial_angle, double final_angle, double duration) {
   RestToRest<double> move;
@@ -171,17 +181,8 @@ void bind_plan(py::module_& module) {
           "c_i of the design output y = theta + sum c_i delta_i, eq. (8).")
       .def_property_readonly("initial_state", &Plan<double>::initial_state, "The plan's state at t = 0.")
       .def_property_readonly("final_state", &Plan<double>::final_state, "The plan's state at t = T.")
-      .def(
-          "torque",
-          [](const Plan<double>& plan, const py::object& t) -> py::object {
-            if (is_array_like(t)) return torque_of(plan, t);
-            return py::float_(plan.torque(t.cast<double>()));
-          },
-          py::arg("t"),
-          "torque(t) -> float or numpy.ndarray\n\n"
-          "tau_d(t) [N m], zero outside [0, T] and for a non-finite t: a float for a float, an array of t's shape\n"
-          "for an array (or list), evaluated in C++ with the GIL released, bit for bit as the C++ Plan::torque().")
-      .def("sample", &sample_of, py::arg("t"), kSampleDoc)
+      .def("torque", &plan_torque, py::arg("t"), kTorqueDoc)
+      .def("sample", &plan_sample, py::arg("t"), kSampleDoc)
       .def("__repr__", [](const Plan<double>& plan) {
         return "<flexarm.Plan T = " + detail::format_value(plan.duration()) + " s, degree " +
                std::to_string(plan.degree()) + ", " + std::to_string(plan.pieces()) + " piece(s), peak torque " +
@@ -237,6 +238,31 @@ void bind_plan(py::module_& module) {
       "The rest-to-rest plan whose design-output acceleration is shaped accelerate / (coast) / decelerate (the\n"
       "paper's remark at the end of Sect. III): four smooth transitions of `transition` T each, a coast of "
       "`coast` T.\nRaises InvalidInput for a shape out of range, NumericalLimit as plan_rest_to_rest().");
+
+  const char* steps_doc =
+      "plan_torque_steps(model, levels, period, initial, final) -> Plan\n\n"
+      "The plan of a digital controller's torque: levels[k] [N m] held over [k h, (k + 1) h), h = period [s]\n"
+      "(zero-order hold), its states in closed form (eqs. (2)-(3) under a constant torque). `initial` and `final`\n"
+      "are angles [rad] at rest, or ArmStates (deflections not given: zero); the plan is checked to end at `final`.\n"
+      "Raises InvalidInput for a bad period, level or state, or a period longer than the highest mode's;\n"
+      "NumericalLimit when the steps miss `final` by more than 1e-6 of the move.";
+  module.def(
+      "plan_torque_steps",
+      [](const ModalModel<double>& model, const DoubleArray& levels, double period, const State& initial,
+         const State& final_state) {
+        const TorqueSteps<double> steps{period, to_std_vector(levels, "levels")};
+        return plan_torque_steps(model, steps, with_modes(initial, model.modes()),
+                                 with_modes(final_state, model.modes()));
+      },
+      py::arg("model"), py::arg("levels"), py::arg("period"), py::arg("initial"), py::arg("final"), steps_doc);
+  module.def(
+      "plan_torque_steps",
+      [](const ModalModel<double>& model, const DoubleArray& levels, double period, double initial_angle,
+         double final_angle) {
+        const TorqueSteps<double> steps{period, to_std_vector(levels, "levels")};
+        return plan_torque_steps(model, steps, initial_angle, final_angle);
+      },
+      py::arg("model"), py::arg("levels"), py::arg("period"), py::arg("initial"), py::arg("final"));
 }
 
 }  // namespace flexarm::python

@@ -51,7 +51,7 @@ py::dict result_of(const simulation::SimulationResult& result, int modes) {
   return out;
 }
 
-py::dict simulate_with(const ModalModel<double>& plant, const py::object& law, const DoubleArray& times,
+py::dict simulate_with(const ModalModel<double>& plant, py::object law, const DoubleArray& times,
                        const std::optional<ArmState<double>>& initial, std::optional<double> kp,
                        std::optional<double> kd, double relative_tolerance, double absolute_tolerance,
                        const std::string& method, long max_steps, std::optional<double> torque_limit,
@@ -67,6 +67,10 @@ py::dict simulate_with(const ModalModel<double>& plant, const py::object& law, c
   if (kp.has_value() != kd.has_value())
     throw InvalidInput(kp ? "kd" : "kp", "kp and kd set the joint PD law of eq. (15): give both or neither");
 
+  // An optimal result (MinimumPeakResult, MinimumTimeResult) stands for its plan.
+  if (!py::isinstance<Plan<double>>(law) && py::hasattr(law, "plan") &&
+      py::isinstance<Plan<double>>(law.attr("plan")))
+    law = law.attr("plan");
   simulation::TorqueLaw torque_law;
   ArmState<double> start = ArmState<double>::rest(0.0, plant.modes());
   if (py::isinstance<Plan<double>>(law)) {
@@ -112,14 +116,31 @@ void bind_simulation(py::module_& module) {
              "         absolute_tolerance=1e-12, method='bdf', max_steps=1000000, torque_limit=None, max_step=0.0,\n"
              "         breakpoints=None) -> dict\n\n"
              "Integrates eqs. (2)-(3) of the `plant` (a ModalModel: any modes, stiffness, damping) with CVODE and\n"
-             "reports it at each of `times` (strictly increasing, from the initial time). `law` is a Plan (its torque\n"
-             "tau_d(t); with kp and kd the joint PD with feedforward of eq. (15)) or a callable law(t, state) ->\n"
-             "torque taking an ArmState. `initial` (an ArmState, deflections in the plant's modes) defaults to rest\n"
+             "reports it at each of `times` (strictly increasing, from the initial time). `law` is a Plan or an\n"
+             "optimal result carrying one (its torque tau_d(t); with kp and kd the joint PD with feedforward of\n"
+             "eq. (15)) or a callable law(t, state) -> torque taking an ArmState. `initial` (an ArmState, deflections in the plant's modes) defaults to rest\n"
              "at the plan's initial angle (at 0 for a callable); `breakpoints` to [plan.duration].\n"
              "Returns a dict of arrays t, tau, saturated, theta, theta_dot, theta_c, theta_c_dot, y_tip, y_tip_dot\n"
              "(one value per time), delta and delta_dot (times x plant modes), and steps, saturated_samples,\n"
              "warnings. Raises InvalidInput for bad options or times, SimulationError when CVODE fails; a\n"
              "callable's own exception passes through.");
+
+  module.def(
+      "pd_feedforward_law",
+      [](const Plan<double>& plan, const ModalModel<double>& plant, double kp, double kd) {
+        const simulation::TorqueLaw law = simulation::pd_feedforward_law(plan, plant, kp, kd);
+        return py::cpp_function([law](double t, const ArmState<double>& state) { return law(t, state); },
+                                py::arg("t"), py::arg("state"),
+                                "law(t, state) -> float: eq. (15)'s torque [N m] at time t [s] for the plant's "
+                                "ArmState (its deflections one per plant mode).");
+      },
+      py::arg("plan"), py::arg("plant"), py::arg("kp"), py::arg("kd"),
+      "pd_feedforward_law(plan, plant, kp, kd) -> callable law(t, state)\n\n"
+      "The joint PD with feedforward of eq. (15), tau = tau_d + kp (theta_c,d - theta_c) + kd (theta_c,d' -\n"
+      "theta_c'), the reference theta_c,d read from the plan (held at theta_f after T) and theta_c, theta_c' from\n"
+      "the state with the PLANT's gains, eq. (4) (what a motor encoder measures): the law simulate() applies for\n"
+      "kp and kd, to call in a control loop or pass to simulate(). Raises InvalidInput unless kp, kd are finite\n"
+      "and > 0; the law raises InvalidInput for a state whose deflections are not one per plant mode.");
 
   module.def("vibration_energy",
              [](const ModalModel<double>& plant, const DoubleArray& deflection, const DoubleArray& deflection_rate) {

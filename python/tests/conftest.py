@@ -43,3 +43,16 @@ def cli_error(*arguments):
     done = subprocess.run([tool, *arguments], capture_output=True, text=True)
     assert done.returncode != 0
     return done.stderr.strip()
+
+
+def invalid_input(call):
+    """The flexarm.InvalidInput (a ValueError) that call() raises."""
+    with pytest.raises(ValueError) as raised:
+        call()
+    assert isinstance(raised.value, flexarm.InvalidInput)
+    return raised.value
+
+
+def message_of(call):
+    """The message of the flexarm.InvalidInput that call() raises."""
+    return str(invalid_input(call))

@@ -5,14 +5,12 @@ import numpy as np
 import pytest
 
 import flexarm
-from conftest import DEGREE, cli_error
+from conftest import DEGREE, cli_error, invalid_input
 
 
 def message(call):
-    with pytest.raises(ValueError) as raised:
-        call()
-    assert isinstance(raised.value, flexarm.InvalidInput)
-    return str(raised.value), raised.value.field
+    error = invalid_input(call)
+    return str(error), error.field
 
 
 def paper(**changes):

@@ -6,9 +6,10 @@ import flexarm
 from conftest import DEGREE, SOURCE_DIR
 
 PARTS = {
-    "simulation": ["simulate", "vibration_energy", "SimulationError"],
+    "simulation": ["simulate", "vibration_energy", "SimulationError", "pd_feedforward_law"],
     "optimization": ["minimum_peak_plan", "minimum_time_plan", "ProfileFamily", "RobustnessBand", "InfeasibleLimits",
-                     "LpError", "unshaped_bang_bang_tolerance"],
+                     "LpError", "unshaped_bang_bang_tolerance", "reported_frequency_errors",
+                     "minimum_peak_piecewise_constant", "MinimumPeakResult", "MinimumTimeResult"],
     "identification": ["excite", "identify", "Excitation", "IdentifiedModel", "IdentificationError"],
     "parameters": ["load_parameters", "load_model", "ParameterFileError"],
 }
@@ -58,6 +59,25 @@ def test_simulate_callable_and_errors(model, plan):
         flexarm.simulate(model, plan, [1.0, 0.0])
     closed = flexarm.simulate(model, plan, np.linspace(0, 3, 31), kp=10.0, kd=1.0)
     assert closed["theta"][-1] == pytest.approx(90 * DEGREE, abs=1e-6)
+
+
+@needs("simulation")
+def test_pd_feedforward_law_is_eq_15(model, plan):
+    # eq. (15) by hand: tau_d + kp (theta_c,d - theta_c) + kd (theta_c,d' - theta_c'), with eq. (4)'s
+    # theta_c = theta + sum phi_i'(0) delta_i on the plant's gains; rounding only (1e-12 of the terms).
+    plant = flexarm.ModalModel.from_arm(flexarm.paper_arm(), 4)
+    law = flexarm.pd_feedforward_law(plan, plant, kp=10.0, kd=1.0)
+    state = flexarm.ArmState(angle=0.3, angle_rate=0.1, deflection=[1e-3, -2e-4, 0, 1e-5],
+                             deflection_rate=[0.01, 0, 0, 0])
+    desired = plan.sample(0.7)
+    g = plant.input_gains
+    by_hand = desired["tau"] + 10.0 * (desired["theta_c"] - (0.3 + g @ state.deflection)) + \
+        1.0 * (desired["theta_c_dot"] - (0.1 + g @ state.deflection_rate))
+    assert law(0.7, state) == pytest.approx(by_hand, rel=1e-12, abs=1e-12)
+    with pytest.raises(ValueError, match="kp = 0 is invalid"):
+        flexarm.pd_feedforward_law(plan, plant, 0.0, 1.0)
+    with pytest.raises(ValueError, match="state deflection has 0 values"):
+        law(0.7, flexarm.ArmState())
 
 
 @needs("optimization")
