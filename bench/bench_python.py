@@ -5,6 +5,8 @@
     and against the C++ evaluator's per-sample time (bench_planner's evaluate_torque_only) times 10^6;
   - a whole plan from Python (ModalModel.from_arm + plan_rest_to_rest, the paper's arm, n_e = 3) against the same
     two calls in C++ (bench_modes' flexarm_from_arm/3 + bench_planner's plan_flexarm/3).
+  - where the optimisation library is built, a min-peak steps plan (T = 2 s at 1 kHz: 2000 steps, one LP) from
+    Python against the same call in C++ (bench_optimization's steps_minimum_peak).
 
 Usage: /usr/bin/python3 bench/bench_python.py [BUILD_DIR]   (default build/release; needs its python/ and bench/)
 """
@@ -57,3 +59,10 @@ print(f"{'Plan::torque(t) in C++, 10^6 calls (per-call time x 10^6)':58} {cpp_sa
 print(f"{'plan.sample(t), every quantity, 10^6 times':58} {sample * 1e3:8.2f} ms")
 print(f"{'from_arm + plan_rest_to_rest from Python (n_e = 3)':58} {python_plan * 1e6:8.2f} us  1")
 print(f"{'ModalModel::from_arm + plan_rest_to_rest in C++':58} {cpp_plan * 1e6:8.2f} us  {cpp_plan / python_plan:.2f}")
+
+if flexarm.features["optimization"]:
+    python_steps = best(lambda: flexarm.minimum_peak_plan(model, np.pi / 2, 2.0, family="steps", control_rate=1000),
+                        3, repeat=5)
+    cpp_steps = cpp_time("bench_optimization", "steps_minimum_peak")
+    print(f"{'minimum_peak_plan, steps, 1 kHz, T = 2 s, from Python':58} {python_steps * 1e3:8.2f} ms  1")
+    print(f"{'minimum_peak_plan, steps, in C++':58} {cpp_steps * 1e3:8.2f} ms  {cpp_steps / python_steps:.2f}")

@@ -2,13 +2,14 @@
 residual report bit for bit, the Plan's view on the results, and the library's messages for bad input."""
 import json
 import os
+import re
 import subprocess
 
 import numpy as np
 import pytest
 
 import flexarm
-from conftest import DEGREE, cli_error, message_of, run_cli
+from conftest import DEGREE, SOURCE_DIR, cli_error, message_of, run_cli
 
 pytestmark = pytest.mark.skipif(not flexarm.features["optimization"], reason="flexarm built without optimization")
 
@@ -142,3 +143,13 @@ def test_piecewise_constant_bound(model, steps_plan):
     bound = flexarm.minimum_peak_piecewise_constant(model, 90 * DEGREE, 2.0, steps=1000)
     assert bound.levels.shape == (1000,) and bound.duration == pytest.approx(2.0, rel=1e-15)
     assert bound.peak_torque == pytest.approx(steps_plan.peak, rel=1e-6)
+
+
+def test_the_docs_example_runs(capsys):
+    page = (SOURCE_DIR / "docs" / "python.md").read_text()
+    block = re.search(r"### Optimal profiles and input shaping.*?```python\n(.*?)```", page, re.S).group(1)
+    exec(compile(block, "docs/python.md", "exec"), {})
+    printed = capsys.readouterr().out
+    # docs/optimal_profiles.md: min-time under 1 N m in the steps family is 1.59 s at 200 Hz (1.588 s at 1 kHz), ZVD
+    # 1.956 s; min-peak at T = 2 s is just above the rigid floor 0.6274 N m.
+    assert "rigid floor 0.6274 N m" in printed and "min-time 1.590 s, ZVD-shaped bang-bang 1.956 s" in printed, printed
