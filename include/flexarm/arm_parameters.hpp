@@ -3,12 +3,15 @@
 #pragma once
 
 #include <boost/math/special_functions/fpclassify.hpp>
+#include <limits>
 
 #include "flexarm/error.hpp"
 
 namespace flexarm {
 
-/// The six numbers that define the arm, in SI units, as a plain record to fill by field name.
+/// The numbers that define the arm, in SI units, as a plain record to fill by field name. The last two describe
+/// an elastic joint (docs/elastic_joint.md): a rotor of inertia I_R, where the motor torque acts, coupled to the
+/// hub by a torsional spring k; an infinite k (the default) is the paper's rigid joint, where I_R adds to J0.
 template <class Scalar = double>
 struct ArmData {
   Scalar length{};             ///< l [m], > 0
@@ -17,9 +20,11 @@ struct ArmData {
   Scalar hub_inertia{};        ///< J0 [kg m^2], >= 0
   Scalar payload_mass{};       ///< Mp [kg], >= 0
   Scalar payload_inertia{};    ///< Jp [kg m^2], >= 0
+  Scalar rotor_inertia{};      ///< I_R [kg m^2], >= 0
+  Scalar joint_stiffness{std::numeric_limits<Scalar>::infinity()};  ///< k [N m/rad], > 0; infinite: rigid joint
 };
 
-/// Validated arm data: every field finite, l, rho, EI > 0 and J0, Mp, Jp >= 0.
+/// Validated arm data: every field finite, l, rho, EI > 0 and J0, Mp, Jp, I_R >= 0; k > 0, possibly infinite.
 /// @throws InvalidInput naming the first field out of range.
 template <class Scalar = double>
 class ArmParameters {
@@ -31,6 +36,9 @@ class ArmParameters {
     require_non_negative("hub_inertia", data.hub_inertia);
     require_non_negative("payload_mass", data.payload_mass);
     require_non_negative("payload_inertia", data.payload_inertia);
+    require_non_negative("rotor_inertia", data.rotor_inertia);
+    detail::require(!boost::math::isnan(data.joint_stiffness) && data.joint_stiffness > 0, "joint_stiffness",
+                    data.joint_stiffness, "a value > 0 (infinite: a rigid joint)");
   }
 
   const ArmData<Scalar>& data() const noexcept { return data_; }
@@ -40,11 +48,16 @@ class ArmParameters {
   Scalar hub_inertia() const noexcept { return data_.hub_inertia; }
   Scalar payload_mass() const noexcept { return data_.payload_mass; }
   Scalar payload_inertia() const noexcept { return data_.payload_inertia; }
+  Scalar rotor_inertia() const noexcept { return data_.rotor_inertia; }
+  Scalar joint_stiffness() const noexcept { return data_.joint_stiffness; }
+  /// A finite k: the rotor is a separate body behind the spring.
+  bool has_elastic_joint() const { return boost::math::isfinite(data_.joint_stiffness); }
 
-  /// J = J0 + rho l^3 / 3 + Jp + Mp l^2, the total inertia about the joint (paper Sect. II).
+  /// J = I_R + J0 + rho l^3 / 3 + Jp + Mp l^2, the total inertia about the joint (paper Sect. II, with the
+  /// rotor, which turns with the hub in the rigid mode).
   Scalar total_inertia() const {
     const Scalar l = data_.length;
-    return data_.hub_inertia + data_.linear_density * l * l * l / 3 + data_.payload_inertia +
+    return data_.rotor_inertia + data_.hub_inertia + data_.linear_density * l * l * l / 3 + data_.payload_inertia +
            data_.payload_mass * l * l;
   }
 

@@ -87,8 +87,8 @@ Scalar bounded_shape(const std::array<Scalar, 4>& v, const Scalar& b, const Scal
 
 }  // namespace detail
 
-/// One normalised mode of Sect. II. Sign convention: phi'(0) > 0, so that the input gain phi_i'(0) of eq. (3)
-/// is positive (the arm's modes are controllable, so phi'(0) != 0).
+/// One normalised mode of Sect. II. Sign convention: the input gain of eq. (3) is positive: phi'(0) > 0 (the
+/// arm's modes are controllable, so phi'(0) != 0); with an elastic joint the rotor's modal angle psi_R > 0.
 template <class Scalar = double>
 struct BeamMode {
   Scalar beta;       ///< beta_i [1/m], a root of the characteristic equation divided by l
@@ -115,6 +115,9 @@ struct BeamMode {
   Scalar tip_value() const { return tip_value_; }
   /// phi_i'(l).
   Scalar tip_slope() const { return tip_slope_; }
+  /// psi_i,R, the rotor's angle per unit delta_i and the input gain of eq. (3) with an elastic joint
+  /// (docs/elastic_joint.md); phi_i'(0) with a rigid joint.
+  Scalar rotor_angle() const { return rotor_angle_; }
 
   /// A_i..D_i of eq. (1), when cosh(beta l) eps <= sqrt(eps), i.e. when evaluating eq. (1) at the tip, where
   /// C sinh + D cosh cancels by a factor cosh(beta l), still keeps half the digits of Scalar; otherwise empty
@@ -134,26 +137,28 @@ struct BeamMode {
   /// Built by BeamModes; the end values are passed in because they are computed from the boundary conditions
   /// (more accurate than shape() when the hub or payload nearly clamps the beam).
   BeamMode(Scalar beta_, Scalar frequency_, Scalar length_, const ScaledModeCoefficients<Scalar>& coefficients_,
-           Scalar base_slope, Scalar tip_value, Scalar tip_slope)
+           Scalar base_slope, Scalar tip_value, Scalar tip_slope, std::optional<Scalar> rotor_angle = std::nullopt)
       : beta(beta_),
         frequency(frequency_),
         length(length_),
         coefficients(coefficients_),
         base_slope_(base_slope),
         tip_value_(tip_value),
-        tip_slope_(tip_slope) {}
+        tip_slope_(tip_slope),
+        rotor_angle_(rotor_angle.value_or(base_slope)) {}
 
  private:
   Scalar base_slope_;
   Scalar tip_value_;
   Scalar tip_slope_;
+  Scalar rotor_angle_;
 };
 
 namespace detail {
 
 /// The rows of Sect. II's boundary conditions in the bounded basis (sin, cos, e^{xi - b}, e^{-xi}), xi = beta x,
 /// each row divided by its largest weight:
-///   psi(0) = 0;  psi''(0) + j0 b^3 psi'(0) = 0;  psi''(b) - jp b^3 psi'(b) = 0;  psi'''(b) + m b psi(b) = 0.
+///   psi(0) = 0;  psi''(0) + j0 b^3 psi'(0) = 0 (j_eff b^3 with an elastic joint, hub_weight, of either sign);  psi''(b) - jp b^3 psi'(b) = 0;  psi'''(b) + m b psi(b) = 0.
 template <class Scalar>
 using Matrix4 = std::array<std::array<Scalar, 4>, 4>;
 
@@ -163,10 +168,15 @@ Matrix4<Scalar> boundary_matrix(const DimensionlessArm<Scalar>& arm, const Scala
   using std::exp;
   using std::sin;
   const Scalar s = sin(b), c = cos(b), x = exp(-b);
-  const Scalar hub = arm.hub * b * b * b, tip_inertia = arm.payload_inertia * b * b * b, tip_mass = arm.payload_mass * b;
+  using std::abs;
+  const Scalar hub = hub_weight(arm, b), tip_inertia = arm.payload_inertia * b * b * b, tip_mass = arm.payload_mass * b;
+  const Scalar hub_scale = 1 + abs(hub);
   Matrix4<Scalar> rows;
   rows[0] = {Scalar(0), Scalar(1), x, Scalar(1)};
-  rows[1] = {hub / (1 + hub), Scalar(-1) / (1 + hub), x, (1 - hub) / (1 + hub)};
+  // The growing term's weight x (1 + hub) / hub_scale is x unless hub < 0 (an elastic joint above the rotor's
+  // frequency).
+  rows[1] = {hub / hub_scale, Scalar(-1) / hub_scale, hub >= 0 ? x : Scalar(x * (1 + hub) / hub_scale),
+             (1 - hub) / hub_scale};
   rows[2] = {(-s - tip_inertia * c) / (1 + tip_inertia), (-c + tip_inertia * s) / (1 + tip_inertia),
              (1 - tip_inertia) / (1 + tip_inertia), x};
   rows[3] = {(-c + tip_mass * s) / (1 + tip_mass), (s + tip_mass * c) / (1 + tip_mass), Scalar(1),
@@ -239,7 +249,8 @@ Scalar integral_of_square(const std::array<Scalar, 4>& v, const Scalar& b) {
 }  // namespace detail
 
 /// The first n_e modes of an arm (Sect. II), orthonormal in the arm's kinetic energy:
-///   int_0^l rho phi_i phi_j dx + J0 phi_i'(0) phi_j'(0) + Mp phi_i(l) phi_j(l) + Jp phi_i'(l) phi_j'(l) = delta_ij.
+///   int_0^l rho phi_i phi_j dx + J0 phi_i'(0) phi_j'(0) + Mp phi_i(l) phi_j(l) + Jp phi_i'(l) phi_j'(l) = delta_ij,
+/// with an elastic joint plus I_R psi_i,R psi_j,R (the rotor), psi_i,R = phi_i'(0) k/(k - I_R omega_i^2).
 template <class Scalar = double>
 class BeamModes {
  public:
@@ -259,28 +270,39 @@ class BeamModes {
     modes_.reserve(roots.size());
     for (const Scalar& b : roots) {
       const std::array<Scalar, 4> v = detail::null_vector(detail::boundary_matrix(dimensionless, b));
-      const Scalar hub = dimensionless.hub * b * b * b;
+      using std::abs;
+      const Scalar hub = detail::hub_weight(dimensionless, b);
       const Scalar tip_inertia = dimensionless.payload_inertia * b * b * b;
       const Scalar tip_mass = dimensionless.payload_mass * b;
       // End values from the boundary conditions when the weight is large (a nearly clamped end): more accurate.
-      const Scalar slope_at_hub = hub > 1 ? Scalar(-detail::bounded_shape(v, b, Scalar(0), 2) / hub)
+      const Scalar slope_at_hub = abs(hub) > 1 ? Scalar(-detail::bounded_shape(v, b, Scalar(0), 2) / hub)
                                           : detail::bounded_shape(v, b, Scalar(0), 1);
       const Scalar value_at_tip = tip_mass > 1 ? Scalar(-detail::bounded_shape(v, b, b, 3) / tip_mass)
                                                : detail::bounded_shape(v, b, b, 0);
       const Scalar slope_at_tip = tip_inertia > 1 ? Scalar(detail::bounded_shape(v, b, b, 2) / tip_inertia)
                                                   : detail::bounded_shape(v, b, b, 1);
-      // Kinetic-energy norm in units of rho l: (1/b) int psi^2 + j0 b^2 psi'(0)^2 + m psi(b)^2 + jp b^2 psi'(b)^2.
-      const Scalar norm = detail::integral_of_square(v, b) / b +
-                          dimensionless.hub * b * b * slope_at_hub * slope_at_hub +
-                          dimensionless.payload_mass * value_at_tip * value_at_tip +
-                          dimensionless.payload_inertia * b * b * slope_at_tip * slope_at_tip;
-      // phi(x) = N psi(beta x); the sign makes phi'(0) > 0.
+      // The rotor turns by psi'(0) kappa/(kappa - r b^4); near that pole from the hub's condition instead.
+      const detail::HubWeights<Scalar> weights = detail::hub_weights(dimensionless, b);
+      const Scalar rotor_slope =
+          !dimensionless.elastic ? slope_at_hub
+          : abs(hub) > 1         ? Scalar(-detail::bounded_shape(v, b, Scalar(0), 2) * dimensionless.joint /
+                                          (b * b * b * weights.per_hub))
+                                 : Scalar(slope_at_hub * dimensionless.joint / weights.free);
+      // Kinetic-energy norm in units of rho l: (1/b) int psi^2 + j0 b^2 psi'(0)^2 + m psi(b)^2 + jp b^2 psi'(b)^2,
+      // with an elastic joint + r b^2 psi_R^2.
+      Scalar norm = detail::integral_of_square(v, b) / b + dimensionless.hub * b * b * slope_at_hub * slope_at_hub +
+                    dimensionless.payload_mass * value_at_tip * value_at_tip +
+                    dimensionless.payload_inertia * b * b * slope_at_tip * slope_at_tip;
+      if (dimensionless.elastic) norm += dimensionless.rotor * b * b * rotor_slope * rotor_slope;
+      // phi(x) = N psi(beta x); the sign makes the input gain (phi'(0), or psi_R) > 0.
       Scalar scale = 1 / sqrt(rho_l * norm);
-      if (slope_at_hub < 0) scale = -scale;
+      if (rotor_slope < 0) scale = -scale;
       const Scalar beta = b / l;
       const ScaledModeCoefficients<Scalar> coefficients{scale * v[0], scale * v[1], scale * v[2], scale * v[3]};
+      std::optional<Scalar> rotor_angle;
+      if (dimensionless.elastic) rotor_angle = scale * beta * rotor_slope;
       modes_.emplace_back(beta, beta * beta * wave_speed, l, coefficients, scale * beta * slope_at_hub,
-                          scale * value_at_tip, scale * beta * slope_at_tip);
+                          scale * value_at_tip, scale * beta * slope_at_tip, rotor_angle);
     }
   }
 
@@ -288,7 +310,7 @@ class BeamModes {
   /// Mode i+1 of the paper (0-based).
   const BeamMode<Scalar>& operator[](int i) const { return modes_[static_cast<std::size_t>(i)]; }
   const ArmParameters<Scalar>& arm() const noexcept { return arm_; }
-  /// J = J0 + rho l^3/3 + Jp + Mp l^2 (Sect. II).
+  /// J = I_R + J0 + rho l^3/3 + Jp + Mp l^2 (Sect. II).
   Scalar total_inertia() const { return arm_.total_inertia(); }
 
   /// w(x) = sum_i phi_i(x) delta_i (Sect. II), e.g. for stroboscopic views of the link.
@@ -307,24 +329,37 @@ class BeamModes {
   std::vector<BeamMode<Scalar>> modes_;
 };
 
-/// ModalModel<Scalar, Modes>::from_arm(arm, modes, damping): J, and omega_i, phi_i'(0) and phi_i(l)/l of the first
-/// `modes` beam modes (Sect. II), with the damping ratios given (none: zeta_i = 0).
+/// The modal model of eqs. (2)-(3) of modes already computed: J, and omega_i, the input gains (phi_i'(0); with an
+/// elastic joint the rotor's modal angles psi_i,R, and then the hub gains phi_i'(0), docs/elastic_joint.md) and
+/// phi_i(l)/l, with the damping ratios given (none: zeta_i = 0).
+/// @throws InvalidInput as the ModalModel constructor.
+template <class Scalar, int Modes = Eigen::Dynamic>
+ModalModel<Scalar, Modes> modal_model_of(const BeamModes<Scalar>& beam,
+                                         const std::optional<Eigen::Matrix<Scalar, Modes, 1>>& damping) {
+  using Vector = Eigen::Matrix<Scalar, Modes, 1>;
+  const int modes = beam.count();
+  Vector frequencies(modes), input_gains(modes), tip_gains(modes), hub_gains(modes);
+  for (int i = 0; i < modes; ++i) {
+    frequencies(i) = beam[i].frequency;
+    input_gains(i) = beam[i].rotor_angle();
+    hub_gains(i) = beam[i].base_slope();
+    tip_gains(i) = beam[i].tip_value() / beam.arm().length();
+  }
+  std::optional<Vector> elastic_hub_gains;
+  if (beam.arm().has_elastic_joint()) elastic_hub_gains = hub_gains;
+  return ModalModel<Scalar, Modes>(beam.total_inertia(), frequencies, input_gains, tip_gains, damping,
+                                   elastic_hub_gains);
+}
+
+/// ModalModel<Scalar, Modes>::from_arm(arm, modes, damping): modal_model_of the first `modes` beam modes (Sect. II).
 /// @throws InvalidInput as BeamModes and the ModalModel constructor, and for a fixed-size model of another size;
 ///         NumericalLimit as BeamModes.
 template <class Scalar, int Modes>
 ModalModel<Scalar, Modes> modal_model_from_arm(const ArmParameters<Scalar>& arm, int modes,
                                                const std::optional<Eigen::Matrix<Scalar, Modes, 1>>& damping) {
-  using Vector = Eigen::Matrix<Scalar, Modes, 1>;
   if (Modes != Eigen::Dynamic)
     detail::require(modes == Modes, "modes", modes, "exactly " + std::to_string(Modes) + " for this fixed-size model");
-  const BeamModes<Scalar> beam(arm, modes);
-  Vector frequencies(modes), input_gains(modes), tip_gains(modes);
-  for (int i = 0; i < modes; ++i) {
-    frequencies(i) = beam[i].frequency;
-    input_gains(i) = beam[i].base_slope();
-    tip_gains(i) = beam[i].tip_value() / arm.length();
-  }
-  return ModalModel<Scalar, Modes>(beam.total_inertia(), frequencies, input_gains, tip_gains, damping);
+  return modal_model_of<Scalar, Modes>(BeamModes<Scalar>(arm, modes), damping);
 }
 
 }  // namespace flexarm

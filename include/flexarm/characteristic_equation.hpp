@@ -25,22 +25,68 @@ namespace flexarm {
 namespace detail {
 
 /// The arm in units of rho and l (Sect. II's boundary conditions divided by EI and scaled by l).
+/// With an elastic joint (docs/elastic_joint.md) also r = I_R/(rho l^3) and kappa = k l/EI; the rotor then acts on
+/// the hub as the frequency-dependent inertia j_eff(b) = j0 + r kappa/(kappa - r b^4) (hub_weight below).
 template <class Scalar>
 struct DimensionlessArm {
-  Scalar hub;              ///< j0 = J0/(rho l^3)
+  Scalar hub;              ///< j0 = J0/(rho l^3); with a rigid joint (J0 + I_R)/(rho l^3)
   Scalar payload_mass;     ///< m = Mp/(rho l)
   Scalar payload_inertia;  ///< jp = Jp/(rho l^3)
+  Scalar rotor{0};         ///< r = I_R/(rho l^3), elastic joint only
+  Scalar joint{0};         ///< kappa = k l/EI, elastic joint only
+  bool elastic{false};
 
   explicit DimensionlessArm(const ArmParameters<Scalar>& arm) {
     const Scalar rho_l = arm.linear_density() * arm.length();
     const Scalar rho_l3 = rho_l * arm.length() * arm.length();
-    hub = arm.hub_inertia() / rho_l3;
+    elastic = arm.has_elastic_joint();
+    hub = (elastic ? arm.hub_inertia() : Scalar(arm.hub_inertia() + arm.rotor_inertia())) / rho_l3;
     payload_mass = arm.payload_mass() / rho_l;
     payload_inertia = arm.payload_inertia() / rho_l3;
+    if (elastic) {
+      rotor = arm.rotor_inertia() / rho_l3;
+      joint = arm.joint_stiffness() * arm.length() / arm.flexural_rigidity();
+    }
   }
-  /// J/(rho l^3) = j0 + 1/3 + jp + m.
-  Scalar total_inertia() const { return hub + Scalar(1) / 3 + payload_inertia + payload_mass; }
+  /// J/(rho l^3) = j0 + r + 1/3 + jp + m.
+  Scalar total_inertia() const { return hub + rotor + Scalar(1) / 3 + payload_inertia + payload_mass; }
+  /// The same arm with the rigid hub inertia j (the parts of the equation that are linear in it).
+  DimensionlessArm with_rigid_hub(const Scalar& j) const {
+    DimensionlessArm copy = *this;
+    copy.hub = j;
+    copy.rotor = 0;
+    copy.joint = 0;
+    copy.elastic = false;
+    return copy;
+  }
 };
+
+/// The equation is affine in the hub's inertia, F = F_0 + j F_1; the rotor behind the spring makes it
+/// j_eff(b) = j0 + r kappa/(kappa - r b^4). Multiplied by kappa - r b^4 to remove the pole (the rotor's own
+/// frequency): F_el = (kappa - r b^4) F_0 + (j0 (kappa - r b^4) + r kappa) F_1, i.e. the weights of F_0 and F_1.
+template <class Scalar>
+struct HubWeights {
+  Scalar free;      ///< kappa - r b^4
+  Scalar per_hub;   ///< j0 (kappa - r b^4) + r kappa = j_eff (kappa - r b^4)
+  Scalar positive;  ///< kappa + r b^4, the weight of F_0 in the scale
+};
+
+template <class Scalar>
+HubWeights<Scalar> hub_weights(const DimensionlessArm<Scalar>& arm, const Scalar& b) {
+  const Scalar rotor_term = arm.rotor * b * b * b * b;
+  const Scalar free = arm.joint - rotor_term;
+  return {free, arm.hub * free + arm.rotor * arm.joint, arm.joint + rotor_term};
+}
+
+/// j_eff b^3, the hub's weight in the boundary condition psi''(0) + j_eff b^3 psi'(0) = 0 (j0 b^3 when rigid);
+/// infinite exactly at the rotor's frequency.
+template <class Scalar>
+Scalar hub_weight(const DimensionlessArm<Scalar>& arm, const Scalar& b) {
+  const Scalar b3 = b * b * b;
+  if (!arm.elastic) return arm.hub * b3;
+  const HubWeights<Scalar> w = hub_weights(arm, b);
+  return w.per_hub / w.free * b3;
+}
 
 /// cos(b) sinh(b) - sin(b) cosh(b) = sum_{j>=1} (-4)^j b^{4j-1}/(4j-1)!, for small b where the direct form
 /// cancels (its value is -2b^3/3 + ...).
@@ -74,10 +120,84 @@ Scalar one_minus_cos_cosh_series(const Scalar& b) {
 /// The positive polynomial that makes the scaled characteristic function O(1):
 /// 1 + 2 m b + (2 jp + j0) b^3 + m (j0 + jp) b^4 + j0 jp b^6 + j0 jp m b^7 (the weights of its terms).
 template <class Scalar>
+Scalar characteristic_scale(const DimensionlessArm<Scalar>& arm, const Scalar& b);
+
+/// S_1, the part of characteristic_scale per unit hub inertia: b^3 + m b^4 + jp b^6 + jp m b^7.
+template <class Scalar>
+Scalar characteristic_scale_per_hub(const DimensionlessArm<Scalar>& arm, const Scalar& b) {
+  const Scalar m = arm.payload_mass, jp = arm.payload_inertia;
+  const Scalar b3 = b * b * b, b4 = b3 * b, b6 = b3 * b3, b7 = b6 * b;
+  return b3 + m * b4 + jp * b6 + jp * m * b7;
+}
+
+/// With an elastic joint: (kappa + r b^4) S_0 + (j0 (kappa + r b^4) + r kappa) S_1, positive, and the weights of
+/// F_0 and F_1 bounded by those of S_0 and S_1.
+template <class Scalar>
+Scalar elastic_characteristic_scale(const DimensionlessArm<Scalar>& arm, const Scalar& b) {
+  const HubWeights<Scalar> w = hub_weights(arm, b);
+  return w.positive * characteristic_scale(arm.with_rigid_hub(Scalar(0)), b) +
+         (arm.hub * w.positive + arm.rotor * arm.joint) * characteristic_scale_per_hub(arm, b);
+}
+
+template <class Scalar>
 Scalar characteristic_scale(const DimensionlessArm<Scalar>& arm, const Scalar& b) {
+  if (arm.elastic) return elastic_characteristic_scale(arm, b);
   const Scalar j0 = arm.hub, m = arm.payload_mass, jp = arm.payload_inertia;
   const Scalar b3 = b * b * b, b4 = b3 * b, b6 = b3 * b3, b7 = b6 * b;
   return 1 + 2 * m * b + (2 * jp + j0) * b3 + m * (j0 + jp) * b4 + j0 * jp * b6 + j0 * jp * m * b7;
+}
+
+/// sin, cos and the cosh-divided hyperbolic terms at b: t = tanh b, e = sech b, and c t - s, e - c, taken from their
+/// series below b = 1 where they cancel.
+template <class Scalar>
+struct CharacteristicTerms {
+  Scalar s, c, t, e, c_t_minus_s, e_minus_c;
+
+  explicit CharacteristicTerms(const Scalar& b) {
+    using std::cos;
+    using std::cosh;
+    using std::exp;
+    using std::sin;
+    using std::tanh;
+    s = sin(b);
+    c = cos(b);
+    if (b < 1) {
+      const Scalar ch = cosh(b);
+      t = tanh(b);
+      e = 1 / ch;
+      c_t_minus_s = cos_sinh_minus_sin_cosh_series(b) / ch;
+      e_minus_c = one_minus_cos_cosh_series(b) / ch;
+    } else {
+      const Scalar x = exp(-b), q = x * x;
+      t = (1 - q) / (1 + q);
+      e = 2 * x / (1 + q);
+      c_t_minus_s = c * t - s;
+      e_minus_c = e - c;
+    }
+  }
+};
+
+/// The rigid-joint characteristic equation divided by cosh(b), unscaled (see characteristic_function).
+template <class Scalar>
+Scalar rigid_characteristic(const DimensionlessArm<Scalar>& arm, const CharacteristicTerms<Scalar>& terms,
+                            const Scalar& b) {
+  const Scalar j0 = arm.hub, m = arm.payload_mass, jp = arm.payload_inertia;
+  const Scalar &s = terms.s, &c = terms.c, &t = terms.t, &e = terms.e;
+  const Scalar &c_t_minus_s = terms.c_t_minus_s, &e_minus_c = terms.e_minus_c;
+  const Scalar b3 = b * b * b, b4 = b3 * b, b6 = b3 * b3, b7 = b6 * b;
+  return c_t_minus_s - 2 * m * b * s * t - 2 * jp * b3 * c - j0 * b3 * (e + c) - m * (j0 + jp) * b4 * c_t_minus_s +
+         j0 * jp * b6 * (c * t + s) - j0 * jp * m * b7 * e_minus_c;
+}
+
+/// F_1, the part of rigid_characteristic per unit hub inertia:
+/// -b^3 (e + c) - m b^4 (c t - s) + jp b^6 (c t + s) - jp m b^7 (e - c).
+template <class Scalar>
+Scalar characteristic_per_hub(const DimensionlessArm<Scalar>& arm, const CharacteristicTerms<Scalar>& terms,
+                              const Scalar& b) {
+  const Scalar m = arm.payload_mass, jp = arm.payload_inertia;
+  const Scalar b3 = b * b * b, b4 = b3 * b, b6 = b3 * b3, b7 = b6 * b;
+  return -b3 * (terms.e + terms.c) - m * b4 * terms.c_t_minus_s + jp * b6 * (terms.c * terms.t + terms.s) -
+         jp * m * b7 * terms.e_minus_c;
 }
 
 /// The characteristic equation of Sect. II in dimensionless form, divided by cosh(b) (t = tanh b, e = sech b,
@@ -85,33 +205,15 @@ Scalar characteristic_scale(const DimensionlessArm<Scalar>& arm, const Scalar& b
 ///   (c t - s) - 2 m b s t - 2 jp b^3 c - j0 b^3 (e + c) - m (j0 + jp) b^4 (c t - s)
 ///   + j0 jp b^6 (c t + s) - j0 jp m b^7 (e - c),       s = sin b, c = cos b.
 /// Near b = 0 it behaves as -2 (J/(rho l^3)) b^3 (the rigid root b = 0, excluded); c t - s and e - c are
-/// taken from their series there.
+/// taken from their series there. With an elastic joint, the same with j0 replaced by j_eff(b) and multiplied
+/// by kappa - r b^4 (HubWeights), near b = 0 -2 kappa (J/(rho l^3)) b^3.
 template <class Scalar>
 Scalar characteristic_function(const DimensionlessArm<Scalar>& arm, const Scalar& b) {
-  using std::cos;
-  using std::cosh;
-  using std::exp;
-  using std::sin;
-  using std::tanh;
-  const Scalar j0 = arm.hub, m = arm.payload_mass, jp = arm.payload_inertia;
-  const Scalar s = sin(b), c = cos(b);
-  Scalar t, e, c_t_minus_s, e_minus_c;
-  if (b < 1) {
-    const Scalar ch = cosh(b);
-    t = tanh(b);
-    e = 1 / ch;
-    c_t_minus_s = cos_sinh_minus_sin_cosh_series(b) / ch;
-    e_minus_c = one_minus_cos_cosh_series(b) / ch;
-  } else {
-    const Scalar x = exp(-b), q = x * x;
-    t = (1 - q) / (1 + q);
-    e = 2 * x / (1 + q);
-    c_t_minus_s = c * t - s;
-    e_minus_c = e - c;
-  }
-  const Scalar b3 = b * b * b, b4 = b3 * b, b6 = b3 * b3, b7 = b6 * b;
-  const Scalar value = c_t_minus_s - 2 * m * b * s * t - 2 * jp * b3 * c - j0 * b3 * (e + c) -
-                       m * (j0 + jp) * b4 * c_t_minus_s + j0 * jp * b6 * (c * t + s) - j0 * jp * m * b7 * e_minus_c;
+  const CharacteristicTerms<Scalar> terms(b);
+  if (!arm.elastic) return rigid_characteristic(arm, terms, b) / characteristic_scale(arm, b);
+  const HubWeights<Scalar> w = hub_weights(arm, b);
+  const Scalar value = w.free * rigid_characteristic(arm.with_rigid_hub(Scalar(0)), terms, b) +
+                       w.per_hub * characteristic_per_hub(arm, terms, b);
   return value / characteristic_scale(arm, b);
 }
 
@@ -124,8 +226,31 @@ struct AsymptoticForm {
 };
 
 template <class Scalar>
+AsymptoticForm<Scalar> asymptotic_form(const DimensionlessArm<Scalar>& arm, const Scalar& b);
+
+/// With an elastic joint: the weights of HubWeights on the hub-free form and on its part per unit hub inertia,
+/// P_1 = -b^3 - m b^4 + jp b^6 + jp m b^7, Q_1 = m b^4 + jp b^6.
+template <class Scalar>
+AsymptoticForm<Scalar> elastic_asymptotic_form(const DimensionlessArm<Scalar>& arm, const Scalar& b) {
+  using std::abs;
+  using std::exp;
+  const Scalar m = arm.payload_mass, jp = arm.payload_inertia;
+  const Scalar b3 = b * b * b, b4 = b3 * b, b6 = b3 * b3, b7 = b6 * b;
+  const Scalar x = exp(-b);
+  const AsymptoticForm<Scalar> free = asymptotic_form(arm.with_rigid_hub(Scalar(0)), b);
+  const HubWeights<Scalar> w = hub_weights(arm, b);
+  AsymptoticForm<Scalar> form;
+  form.cos_polynomial = w.free * free.cos_polynomial + w.per_hub * (-b3 - m * b4 + jp * b6 + jp * m * b7);
+  form.sin_polynomial = w.free * free.sin_polynomial + w.per_hub * (m * b4 + jp * b6);
+  form.error_bound = abs(w.free) * free.error_bound +
+                     abs(w.per_hub) * (2 * x * x * (m * b4 + jp * b6) + 2 * x * (b3 + jp * m * b7));
+  return form;
+}
+
+template <class Scalar>
 AsymptoticForm<Scalar> asymptotic_form(const DimensionlessArm<Scalar>& arm, const Scalar& b) {
   using std::exp;
+  if (arm.elastic) return elastic_asymptotic_form(arm, b);
   const Scalar j0 = arm.hub, m = arm.payload_mass, jp = arm.payload_inertia;
   const Scalar b3 = b * b * b, b4 = b3 * b, b6 = b3 * b3, b7 = b6 * b;
   const Scalar x = exp(-b);
@@ -142,12 +267,17 @@ AsymptoticForm<Scalar> asymptotic_form(const DimensionlessArm<Scalar>& arm, cons
 /// and for b <= 1 the series of its terms give |G(b^4) - G(0)| <= b^4 K with
 /// K = 1 + m + jp + j0 + m (j0 + jp) + 2 j0 jp + j0 jp m (each term's coefficient bounded by 1 or 2), so no root
 /// lies below (2 J/(rho l^3) / K)^{1/4}. Half of it is returned (margin).
+/// With an elastic joint the function is kappa F(j0 + r) - r b^4 F(j0) (rigid forms), so that the same bounds
+/// give |G(b^4) + 2 kappa J/(rho l^3)| <= b^4 (kappa K(j0 + r) + r (2 J(j0) + K(j0))) for b <= 1.
 template <class Scalar>
 Scalar first_root_lower_bound(const DimensionlessArm<Scalar>& arm) {
   using std::sqrt;
   const Scalar j0 = arm.hub, m = arm.payload_mass, jp = arm.payload_inertia;
-  const Scalar k = 1 + m + jp + j0 + m * (j0 + jp) + 2 * j0 * jp + j0 * jp * m;
-  Scalar lambda = 2 * arm.total_inertia() / k;
+  const auto bound = [m, jp](const Scalar& j) { return 1 + m + jp + j + m * (j + jp) + 2 * j * jp + j * jp * m; };
+  const Scalar k = arm.elastic ? Scalar(arm.joint * bound(j0 + arm.rotor) +
+                                        arm.rotor * (2 * arm.with_rigid_hub(j0).total_inertia() + bound(j0)))
+                               : bound(j0);
+  Scalar lambda = 2 * (arm.elastic ? arm.joint : Scalar(1)) * arm.total_inertia() / k;
   if (lambda > 1) lambda = 1;
   return sqrt(sqrt(lambda)) / 2;
 }
@@ -164,7 +294,8 @@ Scalar scan_step(const Scalar& b, int refinement) {
 template <class Scalar>
 std::string describe(const DimensionlessArm<Scalar>& arm) {
   return "j0 = " + format_value(arm.hub) + ", m = " + format_value(arm.payload_mass) +
-         ", jp = " + format_value(arm.payload_inertia);
+         ", jp = " + format_value(arm.payload_inertia) +
+         (arm.elastic ? ", r = " + format_value(arm.rotor) + ", kappa = " + format_value(arm.joint) : std::string());
 }
 
 /// The first `count` positive roots b_i = beta_i l of the characteristic equation (Sect. II).
@@ -192,7 +323,8 @@ std::vector<Scalar> find_characteristic_roots(const DimensionlessArm<Scalar>& ar
   // Valid arm data can still give dimensionless ratios (or their products in first_root_lower_bound) that
   // overflow or underflow: with no positive, finite place to start, the scan would never advance.
   if (!(boost::math::isfinite(arm.hub) && boost::math::isfinite(arm.payload_mass) &&
-        boost::math::isfinite(arm.payload_inertia) && boost::math::isfinite(start) && start > 0))
+        boost::math::isfinite(arm.payload_inertia) && boost::math::isfinite(arm.rotor) &&
+        boost::math::isfinite(arm.joint) && boost::math::isfinite(start) && start > 0))
     throw NumericalLimit("beam modes: the arm's dimensionless data (" + describe(arm) +
                          ") are out of range for this scalar type: J0/(rho l^3), Mp/(rho l), Jp/(rho l^3) and their "
                          "products must be finite");

@@ -20,23 +20,10 @@ namespace {
 
 using Vector = ModalModel<double>::Vector;
 
-/// J, omega_i, phi_i'(0) (eq. (3)) and phi_i(l)/l (eq. (5)) of beam modes already computed, as
-/// ModalModel::from_arm takes them.
-ModalModel<double> modal_model_of(const BeamModes<double>& beam, const std::optional<Vector>& damping) {
-  const int n = beam.count();
-  Vector frequencies(n), input_gains(n), tip_gains(n);
-  for (int i = 0; i < n; ++i) {
-    frequencies(i) = beam[i].frequency;
-    input_gains(i) = beam[i].base_slope();
-    tip_gains(i) = beam[i].tip_value() / beam.arm().length();
-  }
-  return ModalModel<double>(beam.total_inertia(), frequencies, input_gains, tip_gains, damping);
-}
-
 }  // namespace
 
 ArmModel::ArmModel(BeamModes<double> beam, const std::optional<Vector>& damping)
-    : beam_(std::move(beam)), modal_(modal_model_of(*beam_, damping)) {}
+    : beam_(std::move(beam)), modal_(flexarm::modal_model_of<double>(*beam_, damping)) {}
 
 int model_modes(const ArmInput& input, std::optional<int> modes) {
   if (modes && *modes < 1) throw UsageError("--modes = " + std::to_string(*modes) + " is invalid: allowed at least 1");

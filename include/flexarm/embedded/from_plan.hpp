@@ -80,15 +80,15 @@ void table_column(const Plan<double, PlanModes>& plan, int piece, int k, double*
   const PlanRows rows{n};
   const auto& c = plan.coefficients();
   const Eigen::Index col = static_cast<Eigen::Index>(piece) * (plan.degree() + 1) + k;
-  const auto& input_gains = plan.model().input_gains();
+  const auto& hub_gains = plan.model().hub_gains();
   const auto& tip_gains = plan.model().tip_gains();
   const double factor = k == 0 ? 0.5 : 1.0;
   const auto at = [&](int row) { return factor * c(row, col); };
   double clamped = at(rows.angle()), clamped_rate = at(rows.angle_rate());
   double tip = at(rows.angle()), tip_rate = at(rows.angle_rate());
   for (int i = 0; i < n; ++i) {
-    clamped += input_gains(i) * at(rows.deflection(i));          // eq. (4)
-    clamped_rate += input_gains(i) * at(rows.deflection_rate(i));
+    clamped += hub_gains(i) * at(rows.deflection(i));            // eq. (4)
+    clamped_rate += hub_gains(i) * at(rows.deflection_rate(i));
     tip += tip_gains(i) * at(rows.deflection(i));                // eq. (5)
     tip_rate += tip_gains(i) * at(rows.deflection_rate(i));
   }

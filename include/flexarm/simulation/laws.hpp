@@ -15,6 +15,8 @@ TorqueLaw feedforward_law(const Plan<double>& plan);
 /// eq. (15): tau = tau_d + k_p (theta_c,d - theta_c) + k_d (theta_c,d' - theta_c'), with theta_c,d(t) and
 /// theta_c,d'(t) read from the plan's evaluator (held at theta_f, 0 after T) and theta_c, theta_c' "measured"
 /// on the plant, eq. (4): theta + sum phi_i'(0) delta_i with the PLANT's gains (a motor encoder sees the real arm).
+/// Behind an elastic joint the encoder reads the motor: theta_m = theta + sum psi_i,R delta_i takes theta_c's place
+/// (motor_angle in modal_model.hpp; the same as theta_c for a rigid joint).
 /// The law keeps copies of the plan and of the plant model.
 /// @throws flexarm::InvalidInput when k_p or k_d is not finite and > 0 (the paper's condition for stability);
 ///         calling the law with a state whose deflection size differs from `plant`'s mode count throws too.
