@@ -85,6 +85,7 @@ Scalar max_abs_chebyshev(const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& values,
       return boost::math::chebyshev_clenshaw_recurrence(rate_table, static_cast<std::size_t>(width), u);
     };
     peak = std::max({peak, abs(value_at(Scalar(-1))), abs(value_at(Scalar(1)))});
+    if (std::all_of(rate_table, rate_table + width, [](const Scalar& c) { return c == 0; })) continue;  // a step
     const int intervals = 8 * degree + 64;
     Scalar u_left(-1), rate_left = rate_at(u_left);
     for (int k = 1; k <= intervals; ++k) {

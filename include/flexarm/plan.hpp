@@ -29,7 +29,9 @@
 #include "flexarm/error.hpp"
 #include "flexarm/modal_model.hpp"
 #include "flexarm/operator_polynomial.hpp"
+#include "flexarm/plan_rows.hpp"
 #include "flexarm/profile.hpp"
+#include "flexarm/state_history.hpp"
 #include "flexarm/torque_response.hpp"
 
 namespace flexarm {
@@ -41,7 +43,7 @@ class Plan {
   using Sample = PlanSample<Scalar, Modes>;
   using State = ArmState<Scalar, Modes>;
   /// Rows of the coefficient table, grouped by their parity about T/2 on symmetric plans: first the odd ones
-  /// (tau, y, theta, theta'', delta, delta''), then the even ones (tau', y', theta', delta'); see the row_* helpers.
+  /// (tau, y, theta, theta'', delta, delta''), then the even ones (tau', y', theta', delta'); see detail::PlanRows.
   static constexpr int kQuantities = Modes == Eigen::Dynamic ? Eigen::Dynamic : 7 + 3 * Modes;
   static constexpr int kMaxQuantities = Modes == Eigen::Dynamic ? 7 + 3 * kMaxDynamicModes : 7 + 3 * Modes;
   static constexpr int kOddRows = Modes == Eigen::Dynamic ? Eigen::Dynamic : 4 + 2 * Modes;
@@ -49,6 +51,7 @@ class Plan {
   static constexpr int kMaxOddRows = Modes == Eigen::Dynamic ? 4 + 2 * kMaxDynamicModes : 4 + 2 * Modes;
   static constexpr int kMaxEvenRows = Modes == Eigen::Dynamic ? 3 + kMaxDynamicModes : 3 + Modes;
   using CoefficientTable = Eigen::Matrix<Scalar, kQuantities, Eigen::Dynamic>;
+  using Rows = detail::PlanRows;
 
   /// The plan of any design-output profile from `initial` to `final_state`; every planner builds its plan here.
   /// The profile must be smooth enough for the inversion: C^(2 m n_e + 2) across its breakpoints.
@@ -60,12 +63,18 @@ class Plan {
       : model_(model), duration_(duration), degree_(profile.degree), robust_order_(robust_order),
         design_(design_output(model)) {
     tabulate(profile);
-    initial_ = boundary_state(Scalar(-1));
-    final_ = boundary_state(Scalar(1));
-    detail::check_end_states(model_, *this, initial, final_state);
-    // max |tau_d|: the piece ends and the zeros of tau_d'.
-    peak_torque_ = detail::max_abs_chebyshev<Scalar>(
-        torque_coefficients_, coefficients_.row(row_torque_rate(model_.modes())).transpose(), degree_, pieces());
+    check_and_find_peak(initial, final_state);
+  }
+
+  /// The plan of a state history (state_history.hpp), under the same invariant; its robust_order() is 1.
+  /// @throws InvalidInput for a degree or breakpoints out of range; NumericalLimit as above.
+  Plan(const ModalModel<Scalar, Modes>& model, const StateHistory<Scalar, Modes>& history, const State& initial,
+       const State& final_state)
+      : model_(model), duration_(history.breakpoints.empty() ? Scalar(0) : history.breakpoints.back()),
+        degree_(history.degree), robust_order_(1), design_(design_output(model)) {
+    detail::validate_state_history(history);
+    tabulate(history);
+    check_and_find_peak(initial, final_state);
   }
 
   const ModalModel<Scalar, Modes>& model() const noexcept { return model_; }
@@ -101,6 +110,13 @@ class Plan {
   /// The Chebyshev coefficients of every quantity (rows as kQuantities); piece p takes columns
   /// p (degree + 1) .. p (degree + 1) + degree, in its local u = 2 (t - t_p) / (t_(p+1) - t_p) - 1.
   const CoefficientTable& coefficients() const noexcept { return coefficients_; }
+  /// This plan in a caller's fixed-capacity plan table (flexarm/embedded/plan_table.hpp), rounded once to the
+  /// table's scalar: what a real-time thread or a microcontroller evaluates. Needs flexarm/embedded/from_plan.hpp
+  /// (flexarm.hpp includes it). No allocation. @throws InvalidInput when the plan exceeds the table's capacity.
+  template <class PlanTable>
+  void table(PlanTable& storage) const {
+    fill_plan_table(*this, storage);  // found by argument-dependent lookup in flexarm::embedded
+  }
 
   /// tau_d(t): one Clenshaw recurrence, zero outside [0, T] and for a non-finite t.
   Scalar torque(const Scalar& t) const noexcept {
@@ -197,16 +213,16 @@ class Plan {
     }
 
     out.time = t;
-    out.torque = values(row_torque());
-    out.torque_rate = values(row_torque_rate(n));
-    out.output = values(row_output());
-    out.output_rate = values(row_output_rate(n));
-    out.angle = values(row_angle());
-    out.angle_rate = values(row_angle_rate(n));
-    out.angle_acceleration = values(row_angle_acceleration());
-    out.deflection = values.segment(row_deflection(0), n);
-    out.deflection_rate = values.segment(row_deflection_rate(n, 0), n);
-    out.deflection_acceleration = values.segment(row_deflection_acceleration(n, 0), n);
+    out.torque = values(Rows::torque());
+    out.torque_rate = values(Rows::torque_rate(n));
+    out.output = values(Rows::output());
+    out.output_rate = values(Rows::output_rate(n));
+    out.angle = values(Rows::angle());
+    out.angle_rate = values(Rows::angle_rate(n));
+    out.angle_acceleration = values(Rows::angle_acceleration());
+    out.deflection = values.segment(Rows::deflection(0), n);
+    out.deflection_rate = values.segment(Rows::deflection_rate(n, 0), n);
+    out.deflection_acceleration = values.segment(Rows::deflection_acceleration(n, 0), n);
     if (status != EvalStatus::ok) {
       // Held at the boundary state: no torque, the modes in free motion (at rest for rest-to-rest plans).
       out.torque = out.torque_rate = out.angle_acceleration = Scalar(0);
@@ -255,75 +271,75 @@ class Plan {
       for (int j = 0; j <= nodes; ++j) {
         profile.derivatives(piece, left + width * detail::lobatto_node<Scalar>(j, nodes), derivatives);
         auto column = values.col(j);
-        column(row_torque()) = J / (T * T) * apply(full, 2);
-        column(row_torque_rate(n)) = J / (T * T * T) * apply(full, 3);
-        column(row_output()) = derivatives(0);
-        column(row_output_rate(n)) = derivatives(1) / T;
-        column(row_angle()) = apply(full, 0);
-        column(row_angle_rate(n)) = apply(full, 1) / T;
-        column(row_angle_acceleration()) = apply(full, 2) / (T * T);
+        column(Rows::torque()) = J / (T * T) * apply(full, 2);
+        column(Rows::torque_rate(n)) = J / (T * T * T) * apply(full, 3);
+        column(Rows::output()) = derivatives(0);
+        column(Rows::output_rate(n)) = derivatives(1) / T;
+        column(Rows::angle()) = apply(full, 0);
+        column(Rows::angle_rate(n)) = apply(full, 1) / T;
+        column(Rows::angle_acceleration()) = apply(full, 2) / (T * T);
         for (int i = 0; i < n; ++i) {
           const auto& a = without[static_cast<std::size_t>(i)];
-          column(row_deflection(i)) = deflection_scale(i) * apply(a, 2);
-          column(row_deflection_rate(n, i)) = deflection_scale(i) * apply(a, 3) / T;
-          column(row_deflection_acceleration(n, i)) = deflection_scale(i) * apply(a, 4) / (T * T);
+          column(Rows::deflection(i)) = deflection_scale(i) * apply(a, 2);
+          column(Rows::deflection_rate(n, i)) = deflection_scale(i) * apply(a, 3) / T;
+          column(Rows::deflection_acceleration(n, i)) = deflection_scale(i) * apply(a, 4) / (T * T);
         }
       }
       coefficients_.middleCols(piece * (nodes + 1), nodes + 1) =
           detail::chebyshev_from_lobatto<Scalar, kQuantities>(values);
     }
+    finish_table(profile.symmetric && piece_count == 1 && !model_.is_damped());
+  }
+
+  /// Samples the history's states at each piece's Lobatto nodes, with what follows from them.
+  void tabulate(const StateHistory<Scalar, Modes>& history) {
+    const int n = model_.modes();
+    const Eigen::Index piece_count = static_cast<Eigen::Index>(history.breakpoints.size()) - 1;
+    breakpoints_ = history.breakpoints;
+    coefficients_.resize(7 + 3 * n, piece_count * (degree_ + 1));
+    Eigen::Matrix<Scalar, kQuantities, Eigen::Dynamic> values(7 + 3 * n, degree_ + 1);
+    Sample s = make_sample();
+    for (Eigen::Index piece = 0; piece < piece_count; ++piece) {
+      const Scalar left = breakpoints_[static_cast<std::size_t>(piece)];
+      const Scalar width = breakpoints_[static_cast<std::size_t>(piece) + 1] - left;
+      for (int j = 0; j <= degree_; ++j) {
+        history.states(static_cast<int>(piece), left + width * detail::lobatto_node<Scalar>(j, degree_), s);
+        detail::complete_state_sample(model_, design_, s);
+        detail::store_sample(s, values.col(j), n);
+      }
+      coefficients_.middleCols(piece * (degree_ + 1), degree_ + 1) =
+          detail::chebyshev_from_lobatto<Scalar, kQuantities>(values);
+    }
+    finish_table(false);
+  }
+
+  /// The overflow check and the tables every plan derives once its coefficients are in place.
+  void finish_table(bool parity) {
+    const int n = model_.modes();
+    const Scalar T = duration_;
     // A sample sums at most sum |c_k| per row (|T_k(u)| <= 1), Clenshaw's recurrence up to (degree + 1) times
     // that: the bound must be finite too, or a sample could overflow although every coefficient is finite.
-    if (!coefficients_.allFinite() ||
-        !(coefficients_.cwiseAbs().rowwise().sum() * Scalar(2 * (degree_ + 1))).allFinite())
+    // (evaluated once: a lazy product would redo the row sums for every element)
+    const Eigen::Matrix<Scalar, Eigen::Dynamic, 1> sample_bound =
+        coefficients_.cwiseAbs().rowwise().sum() * Scalar(2 * (degree_ + 1));
+    if (!coefficients_.allFinite() || !sample_bound.allFinite())
       throw NumericalLimit("the plan overflows the scalar type (duration = " + detail::format_value(T) +
                            " s, degree = " + std::to_string(degree_) +
                            "): choose a longer duration, a lower degree or fewer modes");
-    parity_split_ = profile.symmetric && piece_count == 1 && !model_.is_damped();
-    if (parity_split_) split_by_parity(n);
-    torque_coefficients_ = coefficients_.row(row_torque()).transpose();
+    parity_split_ = parity;
+    if (parity_split_) detail::split_by_parity(coefficients_, odd_table_, even_table_, odd_constants_, degree_, n);
+    torque_coefficients_ = coefficients_.row(Rows::torque()).transpose();
     // theta_c = theta + sum phi_i'(0) delta_i (eq. (4)) is linear, so its coefficients are the same combination.
     control_coefficients_.resize(3, coefficients_.cols());
-    control_coefficients_.row(0) = coefficients_.row(row_torque());
-    control_coefficients_.row(1) = coefficients_.row(row_angle());
-    control_coefficients_.row(2) = coefficients_.row(row_angle_rate(n));
+    control_coefficients_.row(0) = coefficients_.row(Rows::torque());
+    control_coefficients_.row(1) = coefficients_.row(Rows::angle());
+    control_coefficients_.row(2) = coefficients_.row(Rows::angle_rate(n));
     for (int i = 0; i < n; ++i) {
-      control_coefficients_.row(1) += model_.input_gains()(i) * coefficients_.row(row_deflection(i));
-      control_coefficients_.row(2) += model_.input_gains()(i) * coefficients_.row(row_deflection_rate(n, i));
+      control_coefficients_.row(1) += model_.input_gains()(i) * coefficients_.row(Rows::deflection(i));
+      control_coefficients_.row(2) += model_.input_gains()(i) * coefficients_.row(Rows::deflection_rate(n, i));
     }
   }
 
-  /// For a symmetric profile (y - mid odd about T/2) and even operators (undamped), the odd rows have only odd
-  /// Chebyshev terms besides their constant, and the even rows only even terms: the others vanish in exact
-  /// arithmetic and are set to zero here (they are rounding, ~1e-17 of the row), then packed apart.
-  void split_by_parity(int n) {
-    const Eigen::Index odd_rows = 4 + 2 * n, even_rows = 3 + n;
-    const Eigen::Index odd_terms = (degree_ + 1) / 2, even_terms = degree_ / 2 + 1;
-    odd_table_.resize(odd_rows, odd_terms);
-    even_table_.resize(even_rows, even_terms);
-    odd_constants_ = coefficients_.col(0).head(odd_rows) / 2;
-    for (Eigen::Index k = 0; k <= degree_; ++k) {
-      if (k % 2 == 1) {
-        odd_table_.col(k / 2) = coefficients_.col(k).head(odd_rows);
-        coefficients_.col(k).tail(even_rows).setZero();
-      } else {
-        even_table_.col(k / 2) = coefficients_.col(k).tail(even_rows);
-        if (k > 0) coefficients_.col(k).head(odd_rows).setZero();
-      }
-    }
-  }
-
-  // Row layout of the coefficient table (see kQuantities).
-  static constexpr int row_torque() noexcept { return 0; }
-  static constexpr int row_output() noexcept { return 1; }
-  static constexpr int row_angle() noexcept { return 2; }
-  static constexpr int row_angle_acceleration() noexcept { return 3; }
-  static constexpr int row_deflection(int i) noexcept { return 4 + i; }
-  static constexpr int row_deflection_acceleration(int n, int i) noexcept { return 4 + n + i; }
-  static constexpr int row_torque_rate(int n) noexcept { return 4 + 2 * n; }
-  static constexpr int row_output_rate(int n) noexcept { return 5 + 2 * n; }
-  static constexpr int row_angle_rate(int n) noexcept { return 6 + 2 * n; }
-  static constexpr int row_deflection_rate(int n, int i) noexcept { return 7 + 2 * n + i; }
 
   /// values += table * basis. With a compile-time row count, column by column (the fixed-size axpy vectorises
   /// fully); with a run-time one, Eigen's matrix-vector kernel is faster.
@@ -346,6 +362,15 @@ class Plan {
     const Scalar left = breakpoints_[static_cast<std::size_t>(piece)];
     const Scalar right = breakpoints_[static_cast<std::size_t>(piece) + 1];
     return 2 * (t - left) / (right - left) - 1;
+  }
+
+  void check_and_find_peak(const State& initial, const State& final_state) {
+    initial_ = boundary_state(Scalar(-1));
+    final_ = boundary_state(Scalar(1));
+    detail::check_end_states(model_, *this, initial, final_state);
+    // max |tau_d|: the piece ends and the zeros of tau_d'.
+    peak_torque_ = detail::max_abs_chebyshev<Scalar>(
+        torque_coefficients_, coefficients_.row(Rows::torque_rate(model_.modes())).transpose(), degree_, pieces());
   }
 
   State boundary_state(const Scalar& u) const {
