@@ -39,6 +39,8 @@ struct PlanSample {
   Scalar angle_acceleration{0};  ///< theta'' (= tau_d / J, eq. (2))
   Scalar clamped_angle{0};       ///< theta_c, eq. (4)
   Scalar clamped_angle_rate{0};  ///< theta_c'
+  Scalar motor_angle{0};         ///< theta_m, the rotor behind an elastic joint (theta_c when the joint is rigid)
+  Scalar motor_angle_rate{0};    ///< theta_m'
   Scalar tip_angle{0};           ///< y_t, eq. (5) (NaN when the model has no tip gains)
   Scalar tip_angle_rate{0};      ///< y_t'
   Vector deflection;               ///< delta

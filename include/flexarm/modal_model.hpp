@@ -178,4 +178,11 @@ void set_clamped_and_tip_angles(const ModalModel<Scalar, Modes>& model, Sample& 
   sample.tip_angle_rate = tip_angle(model, sample.angle_rate, sample.deflection_rate);
 }
 
+/// Sets a sample's theta_m and theta_m' likewise (a record that also has motor_angle and motor_angle_rate).
+template <class Scalar, int Modes, class Sample>
+void set_motor_angle(const ModalModel<Scalar, Modes>& model, Sample& sample) noexcept {
+  sample.motor_angle = motor_angle(model, sample.angle, sample.deflection);
+  sample.motor_angle_rate = motor_angle(model, sample.angle_rate, sample.deflection_rate);
+}
+
 }  // namespace flexarm

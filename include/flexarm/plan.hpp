@@ -231,6 +231,7 @@ class Plan {
                                       omega.cwiseProduct(omega).cwiseProduct(out.deflection));
     }
     set_clamped_and_tip_angles(model_, out);  // eqs. (4), (5)
+    set_motor_angle(model_, out);
     return status;
   }
 
@@ -329,14 +330,14 @@ class Plan {
     parity_split_ = parity;
     if (parity_split_) detail::split_by_parity(coefficients_, odd_table_, even_table_, odd_constants_, degree_, n);
     torque_coefficients_ = coefficients_.row(Rows::torque()).transpose();
-    // theta_c = theta + sum phi_i'(0) delta_i (eq. (4)) is linear, so its coefficients are the same combination.
+    // theta_c = theta + sum phi_i'(0) delta_i (eq. (4), the hub gains) is linear: the same combination of rows.
     control_coefficients_.resize(3, coefficients_.cols());
     control_coefficients_.row(0) = coefficients_.row(Rows::torque());
     control_coefficients_.row(1) = coefficients_.row(Rows::angle());
     control_coefficients_.row(2) = coefficients_.row(Rows::angle_rate(n));
     for (int i = 0; i < n; ++i) {
-      control_coefficients_.row(1) += model_.input_gains()(i) * coefficients_.row(Rows::deflection(i));
-      control_coefficients_.row(2) += model_.input_gains()(i) * coefficients_.row(Rows::deflection_rate(n, i));
+      control_coefficients_.row(1) += model_.hub_gains()(i) * coefficients_.row(Rows::deflection(i));
+      control_coefficients_.row(2) += model_.hub_gains()(i) * coefficients_.row(Rows::deflection_rate(n, i));
     }
   }
 

@@ -1,4 +1,6 @@
 // The arm (ArmParameters, paper_arm) and its modal model (ModalModel, eqs. (2)-(3)), with keyword arguments.
+#include <limits>
+
 #include "bindings.hpp"
 
 namespace flexarm::python {
@@ -11,11 +13,16 @@ std::string describe(const ArmParameters<double>& arm) {
   return "ArmParameters(length=" + format_value(arm.length()) + ", linear_density=" +
          format_value(arm.linear_density()) + ", flexural_rigidity=" + format_value(arm.flexural_rigidity()) +
          ", hub_inertia=" + format_value(arm.hub_inertia()) + ", payload_mass=" + format_value(arm.payload_mass()) +
-         ", payload_inertia=" + format_value(arm.payload_inertia()) + ")";
+         ", payload_inertia=" + format_value(arm.payload_inertia()) +
+         (arm.has_elastic_joint() ? ", rotor_inertia=" + format_value(arm.rotor_inertia()) +
+                                        ", joint_stiffness=" + format_value(arm.joint_stiffness())
+                                  : std::string()) +
+         ")";
 }
 
 ArmParameters<double> make_arm(double length, double linear_density, double flexural_rigidity, double hub_inertia,
-                               double payload_mass, double payload_inertia) {
+                               double payload_mass, double payload_inertia, double rotor_inertia,
+                               double joint_stiffness) {
   ArmData<double> data;
   data.length = length;
   data.linear_density = linear_density;
@@ -23,6 +30,8 @@ ArmParameters<double> make_arm(double length, double linear_density, double flex
   data.hub_inertia = hub_inertia;
   data.payload_mass = payload_mass;
   data.payload_inertia = payload_inertia;
+  data.rotor_inertia = rotor_inertia;
+  data.joint_stiffness = joint_stiffness;
   return ArmParameters<double>(data);
 }
 
@@ -33,18 +42,23 @@ void bind_model(py::module_& module) {
                                     "The arm's physical data in SI units (paper Sect. II), validated on construction.")
       .def(py::init(&make_arm), py::arg("length"), py::arg("linear_density"), py::arg("flexural_rigidity"),
            py::arg("hub_inertia") = 0.0, py::arg("payload_mass") = 0.0, py::arg("payload_inertia") = 0.0,
+           py::arg("rotor_inertia") = 0.0, py::arg("joint_stiffness") = std::numeric_limits<double>::infinity(),
            "ArmParameters(length, linear_density, flexural_rigidity, hub_inertia=0, payload_mass=0, "
-           "payload_inertia=0)\n\n"
-           "l [m], rho [kg/m] and EI [N m^2] must be finite and > 0; J0 [kg m^2], Mp [kg] and Jp [kg m^2] finite "
-           "and >= 0.\nRaises InvalidInput (a ValueError) naming the first field out of range.")
+           "payload_inertia=0, rotor_inertia=0, joint_stiffness=inf)\n\n"
+           "l [m], rho [kg/m] and EI [N m^2] must be finite and > 0; J0 [kg m^2], Mp [kg], Jp [kg m^2] and I_R "
+           "[kg m^2] finite and >= 0;\nk [N m/rad] > 0, infinite for the paper's rigid joint (docs/elastic_joint.md)."
+           "\nRaises InvalidInput (a ValueError) naming the first field out of range.")
       .def_property_readonly("length", &ArmParameters<double>::length, "l [m]")
       .def_property_readonly("linear_density", &ArmParameters<double>::linear_density, "rho [kg/m]")
       .def_property_readonly("flexural_rigidity", &ArmParameters<double>::flexural_rigidity, "EI [N m^2]")
       .def_property_readonly("hub_inertia", &ArmParameters<double>::hub_inertia, "J0 [kg m^2]")
       .def_property_readonly("payload_mass", &ArmParameters<double>::payload_mass, "Mp [kg]")
       .def_property_readonly("payload_inertia", &ArmParameters<double>::payload_inertia, "Jp [kg m^2]")
+      .def_property_readonly("rotor_inertia", &ArmParameters<double>::rotor_inertia, "I_R [kg m^2]")
+      .def_property_readonly("joint_stiffness", &ArmParameters<double>::joint_stiffness,
+                             "k [N m/rad]; infinite: a rigid joint")
       .def("total_inertia", &ArmParameters<double>::total_inertia,
-           "J = J0 + rho l^3 / 3 + Jp + Mp l^2 [kg m^2], the total inertia about the joint (paper Sect. II).")
+           "J = I_R + J0 + rho l^3 / 3 + Jp + Mp l^2 [kg m^2], the total inertia about the joint (paper Sect. II).")
       .def("__repr__", &describe);
 
   module.def("paper_arm", &paper_arm<double>, "The arm of the paper's Sect. IV (also data/paper_arm.yaml).");
@@ -80,7 +94,10 @@ void bind_model(py::module_& module) {
           "omega_i [rad/s], strictly increasing (a new array).")
       .def_property_readonly(
           "input_gains", [](const Model& model) { return to_array(model.input_gains()); },
-          "phi_i'(0), the input gains of eq. (3) and the weights of the clamped angle, eq. (4).")
+          "phi_i'(0), the input gains of eq. (3) (psi_i,R, the rotor's modal angles, behind an elastic joint).")
+      .def_property_readonly(
+          "hub_gains", [](const Model& model) { return to_array(model.hub_gains()); },
+          "phi_i'(0), the weights of the clamped angle, eq. (4): the input gains unless the joint is elastic.")
       .def_property_readonly(
           "tip_gains",
           [](const Model& model) -> py::object {

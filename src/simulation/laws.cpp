@@ -26,12 +26,9 @@ TorqueLaw pd_feedforward_law(const Plan<double>& plan, const ModalModel<double>&
     shared->evaluate(t, desired);
     // The joint angle the encoder reads: theta_c, eq. (4), or theta_m behind an elastic joint (motor_angle is
     // theta_c when the joint is rigid); desired from the plan's model, measured on the plant with its gains.
-    const Plan<double>& planned = *shared;
-    const double desired_angle = motor_angle(planned.model(), desired.angle, desired.deflection);
-    const double desired_rate = motor_angle(planned.model(), desired.angle_rate, desired.deflection_rate);
     const double measured = motor_angle(plant, state.angle, state.deflection);
     const double measured_rate = motor_angle(plant, state.angle_rate, state.deflection_rate);
-    return planned.torque(t) + kp * (desired_angle - measured) + kd * (desired_rate - measured_rate);
+    return shared->torque(t) + kp * (desired.motor_angle - measured) + kd * (desired.motor_angle_rate - measured_rate);
   };
 }
 

@@ -92,6 +92,7 @@ class Plant {
     s.deflection = x.segment(1, n);
     s.deflection_rate = x.tail(n);
     set_clamped_and_tip_angles(model, s);  // eqs. (4), (5)
+    set_motor_angle(model, s);
     return s;
   }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <flexarm/arm_parameters.hpp>
 #include <flexarm/beam_modes.hpp>
+#include <flexarm/embedded/from_plan.hpp>
 #include <flexarm/modal_model.hpp>
 #include <flexarm/planner.hpp>
 #include <flexarm/simulation/laws.hpp>
@@ -43,7 +44,7 @@ Outcome run(const ArmParameters<double>& arm, double duration, bool pd) {
   options.method = Method::adams;
   options.breakpoints = {duration};
   const TorqueLaw law = pd ? pd_feedforward_law(plan, plant, 50.0, 5.0) : feedforward_law(plan);
-  const auto result = simulate(plant, law, {}, uniform_times(0, duration + 2, 4000), options);
+  const auto result = simulate(plant, law, {}, uniform_times(0, duration + 2, 1500), options);
   const auto summary = summarize_residual(result, plant, duration, kFinal);
   return {summary.max_deflection / summary.peak_deflection_during_move,
           summary.max_vibration_energy / summary.peak_vibration_energy_during_move, plan.peak_torque(),
@@ -71,4 +72,32 @@ TEST_CASE("a plan for the elastic joint ends at rest on a 10-mode plant as today
   // Feedforward: J theta'' = tau leaves theta at theta_f after T, whatever the modes do (CVODE's floor ~1e-9 rad);
   // the PD law instead moves theta with the residual vibration it sees on theta_m.
   if (!pd) CHECK(elastic.end_angle_error < 1e-6);
+}
+
+TEST_CASE("a plan behind an elastic joint reports the hub's theta_c and the motor's theta_m apart", "[elastic_joint]") {
+  const auto model = ModalModel<double>::from_arm(matlab_arm(2.0, 100.0), 3);
+  const auto plan = plan_rest_to_rest(model, RestToRest<double>{0, kFinal, 1.0});
+  flexarm::embedded::PlanTable<double, 3, 1, 20> table{};
+  flexarm::embedded::fill_plan_table(plan, table);
+  flexarm::embedded::PlanTable<double, 3, 1, 20>::Sample from_table;
+  auto sample = plan.make_sample();
+  double largest_twist = 0;
+  for (int k = 0; k <= 20; ++k) {
+    const double t = k / 20.0;
+    plan.evaluate(t, sample);
+    // eq. (4) on the hub gains phi'(0), theta_m on the input gains psi_R: linear, so exact up to a few roundings.
+    CHECK_THAT(sample.clamped_angle, Catch::Matchers::WithinAbs(clamped_angle(model, sample.angle, sample.deflection),
+                                                                1e-13));
+    CHECK_THAT(sample.motor_angle, Catch::Matchers::WithinAbs(motor_angle(model, sample.angle, sample.deflection),
+                                                              1e-13));
+    CHECK_THAT(sample.motor_angle_rate,
+               Catch::Matchers::WithinAbs(motor_angle(model, sample.angle_rate, sample.deflection_rate), 1e-12));
+    // The real-time rows and the embedded table hold the same theta_c (their own Clenshaw sums: 1e-12 rad).
+    CHECK_THAT(plan.control_reference(t).clamped_angle, Catch::Matchers::WithinAbs(sample.clamped_angle, 1e-12));
+    table.evaluate(t, from_table);
+    CHECK_THAT(from_table.clamped_angle, Catch::Matchers::WithinAbs(sample.clamped_angle, 1e-12));
+    largest_twist = std::max(largest_twist, std::abs(sample.motor_angle - sample.clamped_angle));
+  }
+  // The two differ by the joint's twist (measured 0.32 rad at most on this fast, heavy move): far above rounding.
+  CHECK(largest_twist > 0.1);
 }

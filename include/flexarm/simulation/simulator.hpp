@@ -48,6 +48,7 @@ struct SimulationSample {
   bool torque_saturated = false;    ///< the law asked for more than torque_limit
   double angle = 0, angle_rate = 0;  ///< theta, theta'
   double clamped_angle = 0, clamped_angle_rate = 0;  ///< theta_c = theta + sum phi_i'(0) delta_i, eq. (4)
+  double motor_angle = 0, motor_angle_rate = 0;  ///< theta_m = theta + sum psi_i,R delta_i (theta_c: rigid joint)
   double tip_angle = 0, tip_angle_rate = 0;  ///< y_t = theta + sum phi_i(l)/l delta_i, eq. (5); NaN without tip gains
   Eigen::VectorXd deflection, deflection_rate;  ///< delta, delta'
 };
