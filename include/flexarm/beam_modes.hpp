@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "flexarm/arm_parameters.hpp"
-#include "flexarm/characteristic_equation.hpp"
+#include "flexarm/characteristic_roots.hpp"
 #include "flexarm/error.hpp"
 #include "flexarm/modal_model.hpp"
 

@@ -10,6 +10,7 @@
 #include "flexarm/bang_coast_bang.hpp"
 #include "flexarm/beam_modes.hpp"
 #include "flexarm/characteristic_equation.hpp"
+#include "flexarm/characteristic_roots.hpp"
 #include "flexarm/chebyshev.hpp"
 #include "flexarm/design_output.hpp"
 #include "flexarm/end_check.hpp"
