@@ -25,6 +25,20 @@ def assert_same_as_cli(plan, table):
     np.testing.assert_array_equal(plan.torque(sample["t"]), table["tau"])
 
 
+def test_elastic_joint_equals_the_tool():
+    # docs/elastic_joint.md's arm: the keyword arguments give the tool's model and plan, the hub gains apart.
+    arm = flexarm.ArmParameters(0.7, 4.0, 0.6, rotor_inertia=1.0, joint_stiffness=100.0)
+    assert (arm.rotor_inertia, arm.joint_stiffness) == (1.0, 100.0)
+    model = flexarm.ModalModel.from_arm(arm, 3)
+    assert model.total_inertia == arm.total_inertia()
+    assert np.all(model.input_gains > 0) and model.hub_gains[1] < 0  # psi_R > 0; above sqrt(k/I_R) the hub lags
+    plan = flexarm.plan_rest_to_rest(model, 90 * DEGREE, 1.0)
+    table = run_cli("plan", "--length", "0.7", "--linear-density", "4", "--flexural-rigidity", "0.6", "--hub-inertia",
+                    "0", "--payload-mass", "0", "--rotor-inertia", "1", "--joint-stiffness", "100", "--time", "1",
+                    "--rate", str(RATE))
+    assert_same_as_cli(plan, table)
+
+
 @pytest.mark.parametrize("modes,robust,duration", [(3, 1, 2.0), (3, 2, 2.5), (5, 1, 1.5), (1, 3, 1.0)])
 def test_rest_to_rest_equals_the_tool(modes, robust, duration):
     model = flexarm.ModalModel.from_arm(flexarm.paper_arm(), modes)

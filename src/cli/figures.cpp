@@ -47,10 +47,13 @@ Plot lines(const std::string& title, const std::string& ylabel, const Table& tab
   return plot;
 }
 
-/// The link drawn at `snapshots` + 1 instants: columns t, s (along the link), x, y [m].
+/// The link drawn at `snapshots` + 1 instants: columns t, s (along the link), x, y [m]; behind an elastic joint also
+/// theta_m, the rotor's angle, which arm_picture draws as a short segment at the base.
 Table stroboscopic(const Plan<double>& plan, const BeamModes<double>& beam, int snapshots, int points) {
+  const bool motor = plan.model().has_hub_gains();
   Table table;
   table.columns = {"t", "s", "x", "y"};
+  if (motor) table.columns.emplace_back("theta_m");
   PlanSample<double> sample = plan.make_sample();
   const double length = beam.arm().length();
   for (int k = 0; k <= snapshots; ++k) {
@@ -61,6 +64,7 @@ Table stroboscopic(const Plan<double>& plan, const BeamModes<double>& beam, int 
       const double along = length * j / points;
       const double w = beam.deflection(along, sample.deflection);  // w(x, t) = sum phi_i(x) delta_i(t)
       table.cells.insert(table.cells.end(), {t, along, along * c - w * s, along * s + w * c});
+      if (motor) table.cells.push_back(sample.motor_angle);
     }
   }
   return table;
@@ -78,6 +82,19 @@ Plot arm_picture(const std::string& title, const Table& table) {
     link.y.push_back(table.at(r, 3));
   }
   plot.series.push_back(std::move(link));
+  if (has_column(table, "theta_m")) {
+    // The rotor as a segment of a fifth of the link at theta_m, once per instant: its lead over the hub is the
+    // joint's twist.
+    const std::size_t angle = table.column("theta_m");
+    const double radius = table.at(table.rows() - 1, 1) / 5;
+    Series rotor{"", {}, {}, "lines", "dt 2"};
+    for (std::size_t r = 0; r < table.rows(); ++r) {
+      if (r > 0 && table.at(r, 0) == table.at(r - 1, 0)) continue;
+      rotor.x.insert(rotor.x.end(), {0.0, radius * std::cos(table.at(r, angle)), std::nan("")});
+      rotor.y.insert(rotor.y.end(), {0.0, radius * std::sin(table.at(r, angle)), std::nan("")});
+    }
+    plot.series.push_back(std::move(rotor));
+  }
   return plot;
 }
 

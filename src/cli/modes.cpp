@@ -1,5 +1,6 @@
 // flexarm modes: the modal table of the arm (text, CSV or JSON), and a plot of the mode shapes.
 #include <nlohmann/json.hpp>
+#include <utility>
 
 #include "arm_model.hpp"
 #include "cli_error.hpp"
@@ -32,7 +33,30 @@ void run_modes(const CommonOptions& common) {
       }
       shapes.series.push_back(std::move(series));
     }
-    plot = render_svg({shapes}, common.plot);
+    Figure figure{shapes};
+    if (model.modal().has_hub_gains()) {
+      // Behind an elastic joint: the rotor's modal angle psi_R beside the hub's phi'(0); their difference twists
+      // the spring.
+      Plot twist{"joint twist per mode", "mode i", "[rad/sqrt(kg m^2)]", {}, false, "top right"};
+      Series rotor{"psi_R (rotor)", {}, {}, "points pt 7", ""}, hub{"phi'(0) (hub)", {}, {}, "points pt 5", ""},
+          spring{"psi_R - phi'(0) (twist)", {}, {}, "impulses", ""};
+      for (Series* series : {&rotor, &hub, &spring}) {
+        series->x.reserve(static_cast<std::size_t>(model.modes()));
+        series->y.reserve(static_cast<std::size_t>(model.modes()));
+      }
+      for (int i = 0; i < model.modes(); ++i) {
+        const double rotor_angle = (*beam)[i].rotor_angle(), hub_slope = (*beam)[i].base_slope();
+        for (Series* series : {&rotor, &hub, &spring}) series->x.push_back(static_cast<double>(i + 1));
+        rotor.y.push_back(rotor_angle);
+        hub.y.push_back(hub_slope);
+        spring.y.push_back(rotor_angle - hub_slope);
+      }
+      twist.series.push_back(std::move(spring));
+      twist.series.push_back(std::move(rotor));
+      twist.series.push_back(std::move(hub));
+      figure.push_back(std::move(twist));
+    }
+    plot = render_svg(figure, common.plot);
   }
 
   std::string content;

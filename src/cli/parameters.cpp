@@ -25,6 +25,9 @@ const std::vector<KeySpec>& parameter_keys() {
       {"hub_inertia", false, KeyKind::physical, false, "hub inertia J0 [kg m^2], >= 0 (default 0)"},
       {"payload_mass", false, KeyKind::physical, false, "payload mass Mp [kg], >= 0 (default 0)"},
       {"payload_inertia", false, KeyKind::physical, false, "payload inertia Jp [kg m^2], >= 0 (default 0)"},
+      {"rotor_inertia", false, KeyKind::physical, false, "rotor inertia I_R behind an elastic joint [kg m^2], >= 0 (default 0)"},
+      {"joint_stiffness", false, KeyKind::physical, false,
+       "joint stiffness k [N m/rad], > 0 (default infinite: the paper's rigid joint)"},
       {"total_inertia", false, KeyKind::identified, true, "identified total inertia J [kg m^2], > 0"},
       {"frequencies_hz", true, KeyKind::identified, true, "identified modal frequencies f_i [Hz], increasing"},
       {"input_gains", true, KeyKind::identified, true, "identified input gains phi_i'(0) [1/(kg m^2)], non-zero"},
@@ -242,9 +245,9 @@ std::optional<ArmParameters<double>> physical_arm(const ArmInput& input) {
     for (const auto& name : missing) list += (list.empty() ? "" : ", ") + name;
     throw Failure(input.source + ": missing key" + (missing.size() > 1 ? "s " : " ") + list);
   }
-  const auto get = [&input](const char* key) {
+  const auto get = [&input](const char* key, double absent = 0.0) {
     const auto found = input.values.find(key);
-    return found == input.values.end() ? 0.0 : found->second.values.front();  // optional keys default to 0
+    return found == input.values.end() ? absent : found->second.values.front();
   };
   ArmData<double> data;
   data.length = get("length");
@@ -253,6 +256,8 @@ std::optional<ArmParameters<double>> physical_arm(const ArmInput& input) {
   data.hub_inertia = get("hub_inertia");
   data.payload_mass = get("payload_mass");
   data.payload_inertia = get("payload_inertia");
+  data.rotor_inertia = get("rotor_inertia");
+  data.joint_stiffness = get("joint_stiffness", HUGE_VAL);  // absent: the rigid joint
   try {
     return ArmParameters<double>(data);
   } catch (const InvalidInput& error) {

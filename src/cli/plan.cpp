@@ -22,6 +22,8 @@ Figure plan_figure(const Table& table, const std::string& title) {
   Plot angles{"angles", "t [s]", "[rad]", {}, false};
   angles.series.push_back({"y (design output)", t, table.values("y"), "lines", ""});
   angles.series.push_back({"theta_c (clamped joint)", t, table.values("theta_c"), "lines", "dt 2"});
+  if (has_column(table, "theta_m"))
+    angles.series.push_back({"theta_m (motor)", t, table.values("theta_m"), "lines", "dt 3"});
   const std::vector<double> tip = table.values("y_tip");
   if (!tip.empty() && !std::isnan(tip.front())) angles.series.push_back({"y_t (tip)", t, tip, "lines", "dt 4"});
   return {torque, angles};

@@ -77,8 +77,10 @@ Plan<double> make_plan(const ModalModel<double>& model, const PlanOptions& optio
   }
 }
 
-std::vector<std::string> plan_columns(int modes) {
-  std::vector<std::string> columns = {"t", "tau", "y", "theta", "theta_dot", "theta_c", "theta_c_dot", "y_tip"};
+std::vector<std::string> plan_columns(int modes, bool motor) {
+  std::vector<std::string> columns = {"t", "tau", "y", "theta", "theta_dot", "theta_c", "theta_c_dot"};
+  if (motor) columns.insert(columns.end(), {"theta_m", "theta_m_dot"});
+  columns.emplace_back("y_tip");
   for (int i = 1; i <= modes; ++i) columns.push_back("delta_" + std::to_string(i));
   for (int i = 1; i <= modes; ++i) columns.push_back("delta_dot_" + std::to_string(i));
   return columns;
@@ -87,7 +89,8 @@ std::vector<std::string> plan_columns(int modes) {
 Table plan_table(const Plan<double>& plan, const std::vector<double>& times) {
   const int n = plan.model().modes();
   Table table;
-  table.columns = plan_columns(n);
+  const bool motor = plan.model().has_hub_gains();  // an elastic joint: theta_m differs from theta_c
+  table.columns = plan_columns(n, motor);
   table.cells.resize(times.size() * table.columns.size());
   PlanSample<double> sample = plan.make_sample();
   double* cell = table.cells.data();
@@ -100,6 +103,10 @@ Table plan_table(const Plan<double>& plan, const std::vector<double>& times) {
     *cell++ = sample.angle_rate;
     *cell++ = sample.clamped_angle;
     *cell++ = sample.clamped_angle_rate;
+    if (motor) {
+      *cell++ = sample.motor_angle;
+      *cell++ = sample.motor_angle_rate;
+    }
     *cell++ = sample.tip_angle;
     for (int i = 0; i < n; ++i) *cell++ = sample.deflection(i);
     for (int i = 0; i < n; ++i) *cell++ = sample.deflection_rate(i);

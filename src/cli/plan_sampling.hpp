@@ -17,8 +17,9 @@ namespace flexarm::cli {
 /// @throws UsageError for a value of the command line out of range, Failure when the plan cannot be computed.
 Plan<double> make_plan(const ModalModel<double>& model, const PlanOptions& options);
 
-/// t,tau,y,theta,theta_dot,theta_c,theta_c_dot,y_tip,delta_1..delta_N,delta_dot_1..delta_dot_N.
-std::vector<std::string> plan_columns(int modes);
+/// t,tau,y,theta,theta_dot,theta_c,theta_c_dot,y_tip,delta_1..delta_N,delta_dot_1..delta_dot_N; behind an elastic
+/// joint (`motor`) theta_m,theta_m_dot (the motor angle, docs/elastic_joint.md) after theta_c_dot.
+std::vector<std::string> plan_columns(int modes, bool motor = false);
 
 /// The plan evaluated at every time (the library's evaluator, unchanged).
 Table plan_table(const Plan<double>& plan, const std::vector<double>& times);

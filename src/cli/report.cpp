@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <nlohmann/json.hpp>
 
 #include "flexarm/design_output.hpp"
@@ -12,6 +13,11 @@ namespace {
 
 /// NaN and infinity are not JSON numbers: they become null.
 nlohmann::json number(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr); }
+
+/// `text` right-aligned in `width` characters.
+std::string padded_left(const std::string& text, std::size_t width) {
+  return text.size() >= width ? text : std::string(width - text.size(), ' ') + text;
+}
 
 }  // namespace
 
@@ -25,15 +31,20 @@ Table modal_table(const ArmModel& arm_model) {
   const ModalModel<double>& model = arm_model.modal();
   const BeamModes<double>* beam = arm_model.beam_modes();
   const int n = model.modes();
+  // Behind an elastic joint the input gain is the rotor's modal angle psi_R, listed beside the hub's phi'(0).
+  const bool elastic = model.has_hub_gains();
   Table table;
-  table.columns = {"mode", "beta", "omega", "f_hz", "phi_prime_0", "phi_l_over_l", "c", "zeta"};
+  table.columns = {"mode", "beta", "omega", "f_hz", "phi_prime_0"};
+  if (elastic) table.columns.emplace_back("psi_r");
+  table.columns.insert(table.columns.end(), {"phi_l_over_l", "c", "zeta"});
   const auto c = design_output(model).deflection_weights;
   for (int i = 0; i < n; ++i) {
     const double omega = model.frequencies()(i);
     table.cells.insert(table.cells.end(),
-                       {double(i + 1), beam ? (*beam)[i].beta : std::nan(""), omega, omega / kTwoPi,
-                        model.input_gains()(i), model.has_tip_gains() ? model.tip_gains()(i) : std::nan(""), c(i),
-                        model.damping()(i)});
+                       {double(i + 1), beam ? (*beam)[i].beta : std::nan(""), omega, omega / kTwoPi, model.hub_gains()(i)});
+    if (elastic) table.cells.push_back(model.input_gains()(i));
+    table.cells.insert(table.cells.end(),
+                       {model.has_tip_gains() ? model.tip_gains()(i) : std::nan(""), c(i), model.damping()(i)});
   }
   return table;
 }
@@ -42,16 +53,22 @@ std::string modal_text(const ArmModel& model, const ArmInput& input) {
   const Table modal = modal_table(model);
   std::string out = "arm: " + input.source + (input.identified() ? " (identified model)" : "") + "\n";
   out += "J = " + printf_string("%.10g", model.modal().total_inertia()) + " kg m^2 (total inertia)\n";
-  out += " mode    beta [1/m]  omega [rad/s]      f [Hz]      phi'(0)    phi(l)/l           c_i        zeta\n";
+  const bool elastic = has_column(modal, "psi_r");
+  out += std::string(" mode    beta [1/m]  omega [rad/s]      f [Hz]      phi'(0)") + (elastic ? "        psi_R" : "") +
+         "    phi(l)/l           c_i        zeta\n";
   for (std::size_t r = 0; r < modal.rows(); ++r) {
     char line[256];
-    const auto field = [&](std::size_t c, const char* format) {
-      return std::isnan(modal.at(r, c)) ? std::string("-") : printf_string(format, modal.at(r, c));
+    const auto field = [&](const char* column, const char* format) {
+      const double value = modal.at(r, modal.column(column));
+      return std::isnan(value) ? std::string("-") : printf_string(format, value);
     };
-    std::snprintf(line, sizeof line, "%5d %13s %14s %11s %12s %11s %13s %11s\n", static_cast<int>(modal.at(r, 0)),
-                  field(1, "%.6f").c_str(), field(2, "%.6f").c_str(), field(3, "%.4f").c_str(),
-                  field(4, "%.6g").c_str(), field(5, "%.6g").c_str(), field(6, "%.6g").c_str(),
-                  field(7, "%.4g").c_str());
+    std::snprintf(line, sizeof line, "%5d %13s %14s %11s %12s", static_cast<int>(modal.at(r, 0)),
+                  field("beta", "%.6f").c_str(), field("omega", "%.6f").c_str(), field("f_hz", "%.4f").c_str(),
+                  field("phi_prime_0", "%.6g").c_str());
+    out += line;
+    if (elastic) out += padded_left(field("psi_r", "%.6g"), 13);
+    std::snprintf(line, sizeof line, " %11s %13s %11s\n", field("phi_l_over_l", "%.6g").c_str(),
+                  field("c", "%.6g").c_str(), field("zeta", "%.4g").c_str());
     out += line;
   }
   return out;
@@ -75,15 +92,19 @@ nlohmann::json arm_json(const ArmInput& input) {
 nlohmann::json model_json(const ArmModel& model) {
   const Table modal = modal_table(model);
   nlohmann::json modes = nlohmann::json::array();
+  const bool elastic = has_column(modal, "psi_r");
   for (std::size_t r = 0; r < modal.rows(); ++r) {
-    modes.push_back({{"index", static_cast<int>(modal.at(r, 0))},
-                     {"beta", number(modal.at(r, 1))},
-                     {"omega", number(modal.at(r, 2))},
-                     {"frequency_hz", number(modal.at(r, 3))},
-                     {"input_gain", number(modal.at(r, 4))},
-                     {"tip_gain", number(modal.at(r, 5))},
-                     {"output_coefficient", number(modal.at(r, 6))},
-                     {"damping", number(modal.at(r, 7))}});
+    const auto at = [&](const char* column) { return number(modal.at(r, modal.column(column))); };
+    nlohmann::json mode = {{"index", static_cast<int>(modal.at(r, 0))},
+                           {"beta", at("beta")},
+                           {"omega", at("omega")},
+                           {"frequency_hz", at("f_hz")},
+                           {"input_gain", at(elastic ? "psi_r" : "phi_prime_0")},
+                           {"tip_gain", at("phi_l_over_l")},
+                           {"output_coefficient", at("c")},
+                           {"damping", at("zeta")}};
+    if (elastic) mode["hub_gain"] = at("phi_prime_0");  // phi'(0), eq. (4); the input gain is psi_R
+    modes.push_back(std::move(mode));
   }
   return {{"total_inertia", model.modal().total_inertia()}, {"modes", modes}};
 }

@@ -64,15 +64,19 @@ ArmState<double> initial_state(const Plan<double>& plan, int plant_modes, const 
   return state;
 }
 
-Table simulation_table(const simulation::SimulationResult& result, int n) {
+/// The CSV's columns; theta_m and theta_m_dot (after theta_c_dot) only behind an elastic joint (`motor`).
+Table simulation_table(const simulation::SimulationResult& result, int n, bool motor) {
   Table table;
-  table.columns = {"t", "tau", "theta", "theta_dot", "theta_c", "theta_c_dot", "y_tip"};
+  table.columns = {"t", "tau", "theta", "theta_dot", "theta_c", "theta_c_dot"};
+  if (motor) table.columns.insert(table.columns.end(), {"theta_m", "theta_m_dot"});
+  table.columns.emplace_back("y_tip");
   for (int i = 1; i <= n; ++i) table.columns.push_back("delta_" + std::to_string(i));
   for (int i = 1; i <= n; ++i) table.columns.push_back("delta_dot_" + std::to_string(i));
   table.cells.reserve(result.samples.size() * table.columns.size());
   for (const auto& s : result.samples) {
-    table.cells.insert(table.cells.end(),
-                       {s.time, s.torque, s.angle, s.angle_rate, s.clamped_angle, s.clamped_angle_rate, s.tip_angle});
+    table.cells.insert(table.cells.end(), {s.time, s.torque, s.angle, s.angle_rate, s.clamped_angle, s.clamped_angle_rate});
+    if (motor) table.cells.insert(table.cells.end(), {s.motor_angle, s.motor_angle_rate});
+    table.cells.push_back(s.tip_angle);
     for (int i = 0; i < n; ++i) table.cells.push_back(s.deflection(i));
     for (int i = 0; i < n; ++i) table.cells.push_back(s.deflection_rate(i));
   }
@@ -131,7 +135,7 @@ void run_simulate(const CommonOptions& common, const PlanOptions& options, const
   } catch (const simulation::SimulationError& error) {
     throw Failure(std::string("simulation failed: ") + error.what());
   }
-  const Table table = simulation_table(result, plant.modes());
+  const Table table = simulation_table(result, plant.modes(), plant.has_hub_gains());
 
   std::unique_ptr<AtomicFile> plot;
   if (!common.plot.empty()) {
@@ -140,6 +144,8 @@ void run_simulate(const CommonOptions& common, const PlanOptions& options, const
     torque.series.push_back({"tau", t, table.values("tau"), "lines", ""});
     Plot angles{"angles", "t [s]", "[rad]", {}, false};
     angles.series.push_back({"theta_c (clamped joint)", t, table.values("theta_c"), "lines", ""});
+    if (has_column(table, "theta_m"))
+      angles.series.push_back({"theta_m (motor)", t, table.values("theta_m"), "lines", "dt 3"});
     const auto tip = table.values("y_tip");
     if (!std::isnan(tip.front())) angles.series.push_back({"y_t (tip)", t, tip, "lines", "dt 2"});
     Plot modes{"deflections", "t [s]", "delta_i", {}, false, "top right"};

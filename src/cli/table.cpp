@@ -24,6 +24,12 @@ std::size_t Table::column(const std::string& name) const {
   throw std::out_of_range("no column " + name);
 }
 
+bool has_column(const Table& table, const std::string& name) {
+  for (const auto& column : table.columns)
+    if (column == name) return true;
+  return false;
+}
+
 std::vector<double> Table::values(const std::string& name) const {
   const std::size_t c = column(name);
   std::vector<double> out(rows());

@@ -28,6 +28,9 @@ struct Table {
   std::vector<double> values(const std::string& name) const;
 };
 
+/// True when the table has a column of that name (theta_m appears only behind an elastic joint).
+bool has_column(const Table& table, const std::string& name);
+
 /// The CSV text of the table.
 std::string to_csv(const Table& table);
 

@@ -200,6 +200,51 @@ TEST_CASE("every invalid physical value in the file names the file, the line and
   check_bad({{"plan", "--params", "{DIR}/identified.yaml"}, 1, {"identified.yaml:3", "input_gains lists 1"}}, folder, false);
 }
 
+TEST_CASE("the elastic joint's keys: a bad rotor inertia or stiffness, or either with an identified model") {
+  const std::string folder = cli_test::scratch_folder("elastic");
+  const std::string arm = "length: 0.7\n" + arm_tail;  // five lines: the elastic keys are on lines 6 and 7
+  const std::vector<std::string> identified = {"--total-inertia", "0.4", "--frequencies-hz", "4,12", "--input-gains",
+                                               "5,10"};
+  const auto with_identified = [&identified](std::vector<std::string> args) {
+    args.insert(args.end(), identified.begin(), identified.end());
+    return args;
+  };
+  // Flags: exit 2, the message names the field, its value and the allowed range, and the flag.
+  const std::vector<BadCase> usage = {
+      {{"plan", "--rotor-inertia", "-1"}, 2, {"rotor_inertia = -1", "a finite value >= 0", "--rotor-inertia"}},
+      {{"plan", "--rotor-inertia", "inf"}, 2, {"rotor_inertia = inf", ">= 0", "--rotor-inertia"}},
+      {{"plan", "--joint-stiffness", "0"}, 2, {"joint_stiffness = 0", "a value > 0", "--joint-stiffness"}},
+      {{"plan", "--joint-stiffness", "-100"}, 2, {"joint_stiffness = -100", "> 0", "--joint-stiffness"}},
+      {{"plan", "--joint-stiffness", "nan"}, 2, {"joint_stiffness = nan", "> 0", "--joint-stiffness"}},
+      {{"simulate", "--joint-stiffness", "0"}, 2, {"joint_stiffness = 0", "--joint-stiffness"}},
+      {{"modes", "--rotor-inertia", "-1"}, 2, {"rotor_inertia = -1", "--rotor-inertia"}},
+      {with_identified({"plan", "--joint-stiffness", "100"}), 2, {"cannot mix", "'joint_stiffness'", "identified"}},
+      {with_identified({"plan", "--rotor-inertia", "1"}), 2, {"cannot mix", "'rotor_inertia'", "identified"}},
+  };
+  for (const auto& bad : usage) check_bad(bad, folder, bad.args[0] != "modes");
+  // The file: exit 1, the message names the file's line.
+  struct Value {
+    std::string text, says;
+  };
+  const std::vector<Value> values = {
+      {"rotor_inertia: -1\n", "arm.yaml:6: rotor_inertia = -1 is invalid: allowed a finite value >= 0"},
+      {"rotor_inertia: .nan\n", "arm.yaml:6: rotor_inertia = nan"},
+      {"rotor_inertia: 1\njoint_stiffness: 0\n", "arm.yaml:7: joint_stiffness = 0 is invalid: allowed a value > 0"},
+      {"rotor_inertia: 1\njoint_stiffness: -.inf\n", "arm.yaml:7: joint_stiffness = -inf"},
+      {"rotor_inertia: 1\njoint_stiffness: .nan\n", "arm.yaml:7: joint_stiffness = nan"},
+  };
+  for (const auto& bad : values) {
+    write(folder, "arm.yaml", arm + bad.text);
+    check_bad({{"plan", "--params", "{DIR}/arm.yaml"}, 1, {bad.says}}, folder);
+  }
+  write(folder, "identified.yaml", "total_inertia: 0.4\nfrequencies_hz: [4, 12]\ninput_gains: [5, 10]\njoint_stiffness: 100\n");
+  check_bad({{"plan", "--params", "{DIR}/identified.yaml"}, 1, {"identified.yaml:4", "cannot mix", "'joint_stiffness'"}},
+            folder);
+  write(folder, "identified.yaml", "rotor_inertia: 1\ntotal_inertia: 0.4\nfrequencies_hz: [4, 12]\ninput_gains: [5, 10]\n");
+  check_bad({{"simulate", "--params", "{DIR}/identified.yaml"}, 1, {"identified.yaml:1", "cannot mix", "'rotor_inertia'"}},
+            folder);
+}
+
 TEST_CASE("outputs that cannot be written: missing folder, a file as folder, a read-only place (exit 1)") {
   const std::string folder = cli_test::scratch_folder("output");
   write(folder, "plain", "a file, not a folder\n");

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
@@ -74,6 +75,68 @@ TEST_CASE("modes prints the paper's three frequencies") {
   const auto csv = parse_csv(run({"modes", "--format", "csv", "--modes", "5"}).out);
   CHECK(csv.rows.size() == 5);
   CHECK(csv.header.front() == "mode");
+}
+
+TEST_CASE("an elastic joint: modes lists psi_R beside phi'(0), the CSVs gain theta_m, an infinite k is the rigid arm") {
+  const std::string folder = cli_test::scratch_folder("elastic-plan");
+  const std::string params = folder + "/arm.yaml";
+  // The arm of docs/elastic_joint.md: I_R = 1 kg m^2 behind k = 100 N m/rad, no hub or payload.
+  std::ofstream(params) << "length: 0.7\nlinear_density: 4\nflexural_rigidity: 0.6\nrotor_inertia: 1\n"
+                           "joint_stiffness: 100\n";
+  flexarm::ArmData<double> data{0.7, 4.0, 0.6, 0.0, 0.0, 0.0};
+  data.rotor_inertia = 1;
+  data.joint_stiffness = 100;
+  const auto model = flexarm::ModalModel<double>::from_arm(flexarm::ArmParameters<double>(data), 3);
+
+  // The modal table: psi_R (the input gains) beside phi'(0) (the hub gains), each as the library has it.
+  const auto modes = parse_csv(run({"modes", "--params", params, "--format", "csv"}).out);
+  const std::vector<std::string> modal_header = {"mode", "beta", "omega", "f_hz", "phi_prime_0", "psi_r",
+                                                 "phi_l_over_l", "c", "zeta"};
+  REQUIRE(modes.header == modal_header);
+  REQUIRE(modes.rows.size() == 3);
+  for (int i = 0; i < 3; ++i) {
+    const auto& row = modes.rows[static_cast<std::size_t>(i)];
+    CHECK(std::strtod(row[2].c_str(), nullptr) == model.frequencies()(i));
+    CHECK(std::strtod(row[4].c_str(), nullptr) == model.hub_gains()(i));
+    CHECK(std::strtod(row[5].c_str(), nullptr) == model.input_gains()(i));
+  }
+  CHECK(run({"modes", "--params", params}).out.find("psi_R") != std::string::npos);
+  CHECK(run({"modes"}).out.find("psi_R") == std::string::npos);  // the paper's arm: the table as before
+
+  // The plan: theta_m and theta_m' after theta_c', the library's motor angle at every row, bit for bit.
+  const auto csv = parse_csv(run({"plan", "--params", params, "--time", "1"}).out);
+  const std::vector<std::string> header = {"t", "tau", "y", "theta", "theta_dot", "theta_c", "theta_c_dot", "theta_m",
+                                           "theta_m_dot", "y_tip", "delta_1", "delta_2", "delta_3", "delta_dot_1",
+                                           "delta_dot_2", "delta_dot_3"};
+  REQUIRE(csv.header == header);
+  flexarm::RestToRest<double> move;
+  move.final_angle = 90 * 0.017453292519943295769236907684886;
+  move.duration = 1;
+  const auto plan = flexarm::plan_rest_to_rest(model, move);
+  auto sample = plan.make_sample();
+  for (std::size_t k = 0; k < csv.rows.size(); k += 50) {
+    plan.evaluate(static_cast<double>(k) / 1000.0, sample);
+    CHECK(std::strtod(csv.rows[k][5].c_str(), nullptr) == sample.clamped_angle);
+    CHECK(std::strtod(csv.rows[k][7].c_str(), nullptr) == sample.motor_angle);
+    CHECK(std::strtod(csv.rows[k][8].c_str(), nullptr) == sample.motor_angle_rate);
+  }
+  // Ends at rest: the motor, the hub and the link all at 90 deg (the plan's end check holds 1e-6 of the move).
+  CHECK(std::strtod(csv.rows.back()[7].c_str(), nullptr) == Approx(M_PI / 2).margin(1e-6));
+  CHECK(std::strtod(csv.rows.back()[5].c_str(), nullptr) == Approx(M_PI / 2).margin(1e-6));
+
+  // simulate: the same two columns; the rigid joint's CSV keeps its columns.
+  const auto simulated = parse_csv(run({"simulate", "--params", params, "--time", "1", "--settle", "0.2"}).out);
+  CHECK(simulated.header[6] == "theta_m");
+  CHECK(simulated.header[7] == "theta_m_dot");
+  CHECK(parse_csv(run({"simulate", "--time", "1", "--settle", "0.2"}).out).header[6] == "y_tip");
+
+  // k infinite is the paper's rigid joint, where I_R adds to J0: the same bytes as that arm with J0 = 1.
+  const auto infinite = run({"plan", "--params", params, "--joint-stiffness", "inf"});
+  const auto rigid = run({"plan", "--length", "0.7", "--linear-density", "4", "--flexural-rigidity", "0.6",
+                          "--hub-inertia", "1", "--payload-mass", "0", "--payload-inertia", "0"});
+  REQUIRE(infinite.status == 0);
+  CHECK(infinite.out == rigid.out);
+  CHECK(parse_csv(infinite.out).header[7] == "y_tip");
 }
 
 TEST_CASE("-o writes the same bytes as stdout, atomically, and leaves no temporary file") {
