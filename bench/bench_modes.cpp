@@ -2,11 +2,13 @@
 // against a naive baseline in the same run: the paper's characteristic equation with plain sinh/cosh, a coarse
 // scan with bisection, the 4x4 boundary system of eq. (1) solved by Eigen's LU kernel, Simpson normalisation.
 // The baseline reports its worst relative frequency error against flexarm as a counter (it breaks down for
-// high modes, where sinh and cosh cancel).
+// high modes, where sinh and cosh cancel). Beside them, the arm of docs/elastic_joint.md behind its elastic joint
+// (I_R = 1 kg m^2, k = 100 N m/rad) and the same arm with a rigid joint (k infinite: I_R added to the hub).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "flexarm/arm_parameters.hpp"
@@ -118,7 +120,35 @@ void naive_baseline(benchmark::State& state) {
   state.counters["gain_rel_err"] = gain_error;
 }
 
+/// EI = 0.6, l = 0.7, rho = 4, J0 = Jp = 0, Mp = 2, I_R = 1 (docs/elastic_joint.md), with joint stiffness k.
+flexarm::ArmParameters<double> elastic_joint_arm(double stiffness) {
+  flexarm::ArmData<double> data{0.7, 4.0, 0.6, 0.0, 2.0, 0.0};
+  data.rotor_inertia = 1.0;
+  data.joint_stiffness = stiffness;
+  return flexarm::ArmParameters<double>(data);
+}
+
+void elastic_joint_from_arm(benchmark::State& state) {
+  const auto arm = elastic_joint_arm(100.0);
+  const int modes = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    auto model = flexarm::ModalModel<double>::from_arm(arm, modes);
+    benchmark::DoNotOptimize(model);
+  }
+}
+
+void rigid_joint_from_arm(benchmark::State& state) {
+  const auto arm = elastic_joint_arm(std::numeric_limits<double>::infinity());
+  const int modes = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    auto model = flexarm::ModalModel<double>::from_arm(arm, modes);
+    benchmark::DoNotOptimize(model);
+  }
+}
+
 }  // namespace
 
+BENCHMARK(elastic_joint_from_arm)->Arg(3)->Arg(10)->Arg(40)->Unit(benchmark::kMicrosecond);
+BENCHMARK(rigid_joint_from_arm)->Arg(3)->Arg(10)->Arg(40)->Unit(benchmark::kMicrosecond);
 BENCHMARK(flexarm_from_arm)->Arg(3)->Arg(10)->Arg(40)->Unit(benchmark::kMicrosecond);
 BENCHMARK(naive_baseline)->Arg(3)->Arg(10)->Arg(40)->Unit(benchmark::kMicrosecond);
