@@ -241,6 +241,16 @@ class Plan {
       for (Eigen::Index k = a.size() - 1; k >= 0; --k) sum += a(k) * derivatives(k + shift);
       return sum;
     };
+    OperatorSamples<Scalar> samples;
+    samples.without.resize(n, 3);
+    auto sample_at = [&](int piece, const Scalar& x) {
+      if (profile.operator_samples) return profile.operator_samples(piece, x, samples);
+      profile.derivatives(piece, x, derivatives);
+      samples.output << derivatives(0), derivatives(1);
+      for (int k = 0; k < 4; ++k) samples.full(k) = apply(full, k);
+      for (int i = 0; i < n; ++i)
+        for (int k = 0; k < 3; ++k) samples.without(i, k) = apply(without[static_cast<std::size_t>(i)], k + 2);
+    };
 
     const int nodes = degree_;
     const int piece_count = static_cast<int>(profile.breakpoints.size()) - 1;
@@ -253,20 +263,19 @@ class Plan {
       const Scalar left = profile.breakpoints[static_cast<std::size_t>(piece)];
       const Scalar width = profile.breakpoints[static_cast<std::size_t>(piece) + 1] - left;
       for (int j = 0; j <= nodes; ++j) {
-        profile.derivatives(piece, left + width * detail::lobatto_node<Scalar>(j, nodes), derivatives);
+        sample_at(piece, left + width * detail::lobatto_node<Scalar>(j, nodes));
         auto column = values.col(j);
-        column(row_torque()) = J / (T * T) * apply(full, 2);
-        column(row_torque_rate(n)) = J / (T * T * T) * apply(full, 3);
-        column(row_output()) = derivatives(0);
-        column(row_output_rate(n)) = derivatives(1) / T;
-        column(row_angle()) = apply(full, 0);
-        column(row_angle_rate(n)) = apply(full, 1) / T;
-        column(row_angle_acceleration()) = apply(full, 2) / (T * T);
+        column(row_torque()) = J / (T * T) * samples.full(2);
+        column(row_torque_rate(n)) = J / (T * T * T) * samples.full(3);
+        column(row_output()) = samples.output(0);
+        column(row_output_rate(n)) = samples.output(1) / T;
+        column(row_angle()) = samples.full(0);
+        column(row_angle_rate(n)) = samples.full(1) / T;
+        column(row_angle_acceleration()) = samples.full(2) / (T * T);
         for (int i = 0; i < n; ++i) {
-          const auto& a = without[static_cast<std::size_t>(i)];
-          column(row_deflection(i)) = deflection_scale(i) * apply(a, 2);
-          column(row_deflection_rate(n, i)) = deflection_scale(i) * apply(a, 3) / T;
-          column(row_deflection_acceleration(n, i)) = deflection_scale(i) * apply(a, 4) / (T * T);
+          column(row_deflection(i)) = deflection_scale(i) * samples.without(i, 0);
+          column(row_deflection_rate(n, i)) = deflection_scale(i) * samples.without(i, 1) / T;
+          column(row_deflection_acceleration(n, i)) = deflection_scale(i) * samples.without(i, 2) / (T * T);
         }
       }
       coefficients_.middleCols(piece * (nodes + 1), nodes + 1) =

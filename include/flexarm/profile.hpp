@@ -25,6 +25,10 @@ struct RestToRest {
 struct ProfileOptions {
   int degree = 0;
   int robust_order = 1;
+  /// For a transfer to rest (plan_state_to_state): carry the initial state by its free response
+  /// (state_to_state_profile.hpp) rather than by the boundary derivatives of eq. (10). Its window of T reaches
+  /// beyond 100 s where eq. (10)'s ends below 1 s; its table has more pieces and a higher degree.
+  bool free_response = false;
 };
 
 /// Zero derivatives up to order 2 m n_e + 1 at both ends: degree 4 m n_e + 3 (eq. (13) needs no more).
@@ -35,6 +39,16 @@ inline int default_degree(int modes, int robust_order = 1) { return 4 * robust_o
 constexpr int kMaxCoefficients = 256;
 /// Run-time sized plans keep their per-sample values on the stack: at most this many modes.
 constexpr int kMaxDynamicModes = 64;
+
+/// The inversion's operators (operator_polynomial.hpp, polynomials in z = d/dx) applied to y_d at one point:
+/// what Plan tabulates every quantity from. With A = prod_j f_j^m and A_i = A / f_i:
+/// output(k) = y_d^(k), k = 0, 1; full(k) = [z^k A] y_d, k = 0..3; without(i, k) = [z^(k+2) A_i] y_d, k = 0..2.
+template <class Scalar = double>
+struct OperatorSamples {
+  Eigen::Matrix<Scalar, 2, 1> output;
+  Eigen::Matrix<Scalar, 4, 1> full;
+  Eigen::Matrix<Scalar, Eigen::Dynamic, 3> without;
+};
 
 /// A design-output profile as the Plan consumes it: polynomial pieces of one degree on x = t / T in [0, 1].
 /// `derivatives(piece, x, out)` fills out[k] = d^k y_d / dx^k at x, k = 0..out.size() - 1, taking the piece's own
@@ -48,6 +62,9 @@ struct ProfileShape {
   /// evaluator skips the Chebyshev coefficients that vanish (half of them).
   bool symmetric = false;
   std::function<void(int piece, const Scalar& x, Vector& derivatives)> derivatives;
+  /// Instead of `derivatives`, for a profile that applies the inversion's operators itself (a free response in
+  /// y_d, state_to_state_profile.hpp): fills the operators applied to y_d at x (see OperatorSamples).
+  std::function<void(int piece, const Scalar& x, OperatorSamples<Scalar>& samples)> operator_samples;
 };
 
 namespace detail {

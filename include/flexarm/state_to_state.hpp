@@ -4,6 +4,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
 
 #include "flexarm/arm_state.hpp"
 #include "flexarm/design_output.hpp"
@@ -13,6 +17,7 @@
 #include "flexarm/plan.hpp"
 #include "flexarm/profile.hpp"
 #include "flexarm/rest_profile.hpp"
+#include "flexarm/state_to_state_profile.hpp"
 
 namespace flexarm {
 
@@ -47,6 +52,16 @@ Eigen::Matrix<Scalar, Eigen::Dynamic, 1> output_derivatives(const ModalModel<Sca
   return result;
 }
 
+/// The degrees a table piece needs beyond the step's and half the oscillation's phase, for double's accuracy.
+constexpr int kResolutionMargin = 24;
+/// The most pieces a transfer to rest may take (memory: (7 + 3 n_e) (degree + 1) coefficients a piece).
+constexpr int kMaxStateToStatePieces = 4096;
+
+template <class Scalar, int Modes>
+bool is_at_rest(const ArmState<Scalar, Modes>& state) {
+  return state.angle_rate == 0 && state.deflection.isZero(0) && state.deflection_rate.isZero(0);
+}
+
 }  // namespace detail
 
 /// A state-to-state transfer in time `duration` (Sect. III): both states are mapped to the boundary values of y and
@@ -68,6 +83,31 @@ Plan<Scalar, Modes> plan_state_to_state(const ModalModel<Scalar, Modes>& model,
   detail::validate_state(final_state, n, "final");
   const int degree = detail::resolve_degree(options, n);
   const int half_order = (degree - 1) / 2;
+
+  if (options.free_response && detail::is_at_rest(final_state)) {
+    // The free response carries the initial state (state_to_state_profile.hpp). It is no polynomial: a table
+    // piece of degree N resolves the step (degree + 1, with the rigid slope) times an oscillation of phase P
+    // when N >= degree + 1 + P / 2 + kResolutionMargin; one piece if that fits below kMaxCoefficients.
+    const auto profile = std::make_shared<FreeResponseProfile<Scalar, Modes>>(model, initial, final_state.angle,
+                                                                             duration, half_order);
+    const double phase = static_cast<double>(profile->fastest_phase());
+    const int base = degree + 1 + detail::kResolutionMargin;
+    int table_degree = base + static_cast<int>(std::ceil(phase / 2));
+    int pieces = 1;
+    if (table_degree >= kMaxCoefficients) {
+      table_degree = kMaxCoefficients - 1;
+      pieces = static_cast<int>(std::ceil(phase / (2.0 * (table_degree - base))));
+    }
+    detail::require(pieces <= detail::kMaxStateToStatePieces, "duration", duration,
+                    "a duration the table resolves in at most " + std::to_string(detail::kMaxStateToStatePieces) +
+                        " pieces (fewer modes or a shorter transfer)");
+    ProfileShape<Scalar> shape;
+    shape.degree = table_degree;
+    shape.breakpoints.resize(static_cast<std::size_t>(pieces) + 1);
+    for (int p = 0; p <= pieces; ++p) shape.breakpoints[static_cast<std::size_t>(p)] = Scalar(p) / Scalar(pieces);
+    shape.operator_samples = [profile](int, const Scalar& x, OperatorSamples<Scalar>& out) { profile->sample(x, out); };
+    return Plan<Scalar, Modes>(model, duration, shape, 1, initial, final_state);
+  }
 
   const DesignOutput<Scalar, Modes> design = design_output(model);
   using Dynamic = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;

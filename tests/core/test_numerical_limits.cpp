@@ -8,6 +8,7 @@
 #include <flexarm/planner.hpp>
 
 #include "modal_response.hpp"
+#include "vibrating_state.hpp"
 
 using Catch::Matchers::Contains;
 using flexarm::ModalModel;
@@ -90,18 +91,7 @@ TEST_CASE("a duration too short for double: NumericalLimit; just above the limit
   CHECK_NOTHROW(flexarm::plan_rest_to_rest(ten, flexarm::RestToRest<double>{0, quarter_turn, 0.6}, {0, 3}));
 }
 
-namespace {
-/// A deflected, moving state of n modes: theta' = 0.4 rad/s, delta_i = 2e-3 / (1 + i^2), delta_i' = 0.05 / (1 + i).
-flexarm::ArmState<double> vibrating_state(int n) {
-  auto state = flexarm::ArmState<double>::rest(0.1, n);
-  state.angle_rate = 0.4;
-  for (int i = 0; i < n; ++i) {
-    state.deflection(i) = 2e-3 / (1 + i * i);
-    state.deflection_rate(i) = 0.05 / (1 + i);
-  }
-  return state;
-}
-}  // namespace
+using flexarm::testing::vibrating_state;
 
 TEST_CASE("state-to-state: NumericalLimit outside the window of T where the end states are accurate", "[limits]") {
   // Six modes, from a vibrating state to rest 1.1 rad away. Too short, theta swings far beyond the move (as for

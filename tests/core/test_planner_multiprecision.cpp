@@ -84,3 +84,35 @@ TEST_CASE("the planner compiles and runs for long double and cpp_bin_float_50", 
                                                       flexarm::ArmState<Wide>::rest(Wide(1), 2), Wide(2));
   CHECK(wide_plan.degree() == 15);
 }
+
+TEST_CASE("a transfer from a vibrating state to rest matches its 50-digit plan to 1e-9 of the peak torque",
+          "[planner][precision][state_to_state]") {
+  // The free-response profile (state_to_state_profile.hpp) in double and in 50 digits, at a short and a long T
+  // (1 and 4 table pieces for n_e = 3; 2 for n_e = 6). Bound: the rest-to-rest plans' 1e-9 above.
+  for (const auto& [n, T] : {std::pair{3, 0.1}, std::pair{3, 10.0}, std::pair{6, 1.0}}) {
+    const auto model = many_modes().truncated(n);
+    auto initial = flexarm::ArmState<double>::rest(0.1, n);
+    initial.angle_rate = 0.4;
+    for (int i = 0; i < n; ++i) {
+      initial.deflection(i) = 2e-3 / (1 + i * i);
+      initial.deflection_rate(i) = 0.05 / (1 + i);
+    }
+    flexarm::ArmState<Wide> wide_initial = flexarm::ArmState<Wide>::rest(Wide(0.1), n);
+    wide_initial.angle_rate = Wide(initial.angle_rate);
+    wide_initial.deflection = initial.deflection.cast<Wide>();
+    wide_initial.deflection_rate = initial.deflection_rate.cast<Wide>();
+    const flexarm::ProfileOptions free_response{0, 1, true};
+    const auto plan =
+        flexarm::plan_state_to_state(model, initial, flexarm::ArmState<double>::rest(1.2, n), T, free_response);
+    const auto reference = flexarm::plan_state_to_state(
+        widen(model), wide_initial, flexarm::ArmState<Wide>::rest(Wide(1.2), n), Wide(T), free_response);
+    double worst = 0;
+    for (int k = 0; k <= 1000; ++k) {
+      const double t = T * k / 1000;
+      worst = std::max(worst, std::abs(plan.torque(t) - static_cast<double>(reference.torque(Wide(t)))));
+    }
+    const double error = worst / static_cast<double>(reference.peak_torque());
+    INFO("n_e = " << n << ", T = " << T << ": relative torque error " << error);
+    CHECK(error < 1e-9);
+  }
+}

@@ -1,0 +1,165 @@
+/// @file
+/// The design-output profile of a transfer from any state to rest that carries the initial state by its free
+/// response instead of by boundary derivatives (eq. (10)), whose (omega_i T)^k growth limits the Hermite profile.
+///
+/// With tau = 0 from the initial state x0 the design output is g0(t) = C e^(At) x0: a rigid part rho0 + rho1 x
+/// (x = t/T) and one damped oscillation Re(b_q e^(mu_q x)) a mode, mu_q = T (-zeta_q omega_q + i omega_q
+/// sqrt(1 - zeta_q^2)) the root of f_q. P(D) = J D^2 prod f_j(D) annihilates it (eq. (9): no zeros, so P is the
+/// characteristic polynomial). The profile is
+///   y_d = y_f s(x) + w(x) g0(x),   w = 1 - s,
+/// with s the rest-to-rest step (rest_profile.hpp): y_d takes every derivative of g0 at x = 0 up to the step's
+/// order and those of the rest output y_f at x = 1. Each operator L of the inversion (Plan::tabulate) is applied
+/// in closed form by Leibniz' rule, L(z)[w g0] = sum_j w^(j) [L^(j)(z) g0] / j!, with
+///   [L^(j) e^(mu x)] / j! = (Taylor coefficient j of L at mu) e^(mu x),
+/// the Taylor coefficients formed factor by factor in the shifted variable (f_q(mu_q) = 0 exactly): no monomial
+/// in omega T is ever summed, so the torque stays of the size of the state's own vibration over T^j.
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <vector>
+
+#include "flexarm/arm_state.hpp"
+#include "flexarm/design_output.hpp"
+#include "flexarm/modal_model.hpp"
+#include "flexarm/profile.hpp"
+#include "flexarm/rest_profile.hpp"
+
+namespace flexarm {
+
+template <class Scalar = double, int Modes = Eigen::Dynamic>
+class FreeResponseProfile {
+ public:
+  using Complex = std::complex<Scalar>;
+  using ComplexVector = std::vector<Complex>;  // not Eigen: no NumTraits for a complex multiprecision type
+
+  /// The profile from `initial` to rest at `final_angle` in `duration`, with the step of half order r.
+  FreeResponseProfile(const ModalModel<Scalar, Modes>& model, const ArmState<Scalar, Modes>& initial,
+                      const Scalar& final_angle, const Scalar& duration, int half_order)
+      : shape_(half_order), final_output_(final_angle), modes_(model.modes()) {
+    using std::sqrt;
+    const int n = modes_;
+    const DesignOutput<Scalar, Modes> design = design_output(model);
+    // eq. (14) along the free motion theta = theta0 + theta0' t: theta + gamma theta'.
+    rigid_offset_ = initial.angle + design.angle_rate_weight * initial.angle_rate;
+    rigid_slope_ = initial.angle_rate * duration;
+    std::vector<Complex> points(static_cast<std::size_t>(n) + 1, Complex(0));
+    amplitudes_.resize(static_cast<std::size_t>(n));
+    exponents_.resize(static_cast<std::size_t>(n));
+    for (int q = 0; q < n; ++q) {
+      const Scalar omega = model.frequencies()(q), zeta = model.damping()(q);
+      const Complex lambda(Scalar(-zeta * omega), Scalar(omega * sqrt(1 - zeta * zeta)));
+      // delta_q = Re(a e^(lambda t)): Re a = delta_q(0), Re(a lambda) = delta_q'(0).
+      const Complex a(initial.deflection(q),
+                      Scalar((initial.deflection(q) * lambda.real() - initial.deflection_rate(q)) / lambda.imag()));
+      // c_q delta_q + d_q delta_q' of eq. (6) / (14).
+      const auto index = static_cast<std::size_t>(q);
+      const Complex weight(design.deflection_weights(q)), rate_weight(design.deflection_rate_weights(q));
+      amplitudes_[index] = (weight + rate_weight * lambda) * a;
+      exponents_[index] = lambda * Complex(duration);
+      points[index + 1] = exponents_[index];
+      if (amplitudes_[index] != Complex(0)) fastest_ = std::max(fastest_, Scalar(omega * duration));
+    }
+    // Taylor coefficients of each operator (OperatorSamples order) at 0 (the rigid part) and at each mu_q.
+    const int length = 2 * n + 5;  // degree of z^4 A_i (2 n + 2) and z^3 A (2 n + 3), plus one for the slope
+    taylor_.assign(points.size(), std::vector<ComplexVector>());
+    for (std::size_t p = 0; p < points.size(); ++p) {
+      const int own = static_cast<int>(p) - 1;  // the mode whose factor vanishes at this point (-1: none)
+      for (int op = 0; op < operator_count(); ++op) {
+        const auto [shift, skipped, factors] = describe(op);
+        ComplexVector series(static_cast<std::size_t>(length), Complex(0));
+        series[0] = Complex(1);
+        for (int k = 0; k < shift; ++k) multiply(series, points[p], Complex(1), Complex(0));
+        for (int j = 0; factors && j < n; ++j) {
+          if (j == skipped) continue;
+          const Scalar Lambda = model.frequencies()(j) * duration;
+          const Complex linear(Scalar(2 * model.damping()(j) / Lambda)), quadratic(Scalar(1 / (Lambda * Lambda)));
+          const Complex& z = points[p];
+          // f_j(z + h) = f_j(z) + f_j'(z) h + h^2 / Lambda_j^2; f_q(mu_q) = 0 exactly at mode q's own root.
+          const Complex value = j == own ? Complex(0) : Complex(1) + z * linear + z * z * quadratic;
+          multiply(series, value, linear + Complex(2) * z * quadratic, quadratic);
+        }
+        taylor_[p].push_back(series);
+      }
+    }
+  }
+
+  /// max omega_q T over the modes the initial state excites: the phase a piece of the table must resolve.
+  Scalar fastest_phase() const noexcept { return fastest_; }
+
+  /// The operators applied to y_d at x in [0, 1].
+  void sample(const Scalar& x, OperatorSamples<Scalar>& out) const {
+    using std::cos;
+    using std::exp;
+    using std::sin;
+    const int length = 2 * modes_ + 5;
+    Eigen::Matrix<Scalar, Eigen::Dynamic, 1> step(length), blend(length);
+    for (int k = 0; k < length; ++k) step(k) = shape_.derivative(k, x);
+    blend = -step;
+    blend(0) = shape_.derivative(0, 1 - x);  // 1 - s(x) = s(1 - x), without cancellation near x = 1
+    const Scalar rigid = rigid_offset_ + rigid_slope_ * x;
+    ComplexVector oscillation(static_cast<std::size_t>(modes_));
+    for (std::size_t q = 0; q < oscillation.size(); ++q) {
+      const Scalar phase = exponents_[q].imag() * x;
+      const Scalar decay = exp(exponents_[q].real() * x);
+      oscillation[q] = amplitudes_[q] * Complex(Scalar(decay * cos(phase)), Scalar(decay * sin(phase)));
+    }
+    for (int op = 0; op < operator_count(); ++op) {
+      const ComplexVector& at_zero = taylor_[0][static_cast<std::size_t>(op)];
+      Scalar value(0);
+      for (int j = 0; j + 1 < length; ++j) {
+        const auto index = static_cast<std::size_t>(j);
+        value += final_output_ * at_zero[index].real() * step(j) +
+                 blend(j) * (at_zero[index].real() * rigid + Scalar(j + 1) * at_zero[index + 1].real() * rigid_slope_);
+      }
+      for (std::size_t q = 0; q < oscillation.size(); ++q) {
+        const ComplexVector& series = taylor_[q + 1][static_cast<std::size_t>(op)];
+        Complex sum(0);
+        for (int j = 0; j + 1 < length; ++j) sum += Complex(blend(j)) * series[static_cast<std::size_t>(j)];
+        value += Scalar((sum * oscillation[q]).real());
+      }
+      if (op < 2) {
+        out.output(op) = value;
+      } else if (op < 6) {
+        out.full(op - 2) = value;
+      } else {
+        out.without((op - 6) / 3, (op - 6) % 3) = value;
+      }
+    }
+  }
+
+ private:
+  struct Operator {
+    int shift;    // the power of z
+    int skipped;  // the mode factor left out (-1: none)
+    bool factors; // whether the mode factors enter at all
+  };
+  int operator_count() const noexcept { return 6 + 3 * modes_; }
+  static Operator describe(int op) {
+    if (op < 2) return {op, -1, false};
+    if (op < 6) return {op - 2, -1, true};
+    return {(op - 6) % 3 + 2, (op - 6) / 3, true};
+  }
+
+  /// series <- series * (c0 + c1 h + c2 h^2), truncated to its length.
+  static void multiply(ComplexVector& series, const Complex& c0, const Complex& c1, const Complex& c2) {
+    for (std::size_t k = series.size(); k-- > 0;) {
+      Complex term = c0 * series[k];
+      if (k >= 1) term += c1 * series[k - 1];
+      if (k >= 2) term += c2 * series[k - 2];
+      series[k] = term;
+    }
+  }
+
+  RestProfile<Scalar> shape_;
+  Scalar final_output_;
+  int modes_;
+  Scalar rigid_offset_{0}, rigid_slope_{0};
+  Scalar fastest_{0};
+  ComplexVector amplitudes_, exponents_;
+  std::vector<std::vector<ComplexVector>> taylor_;
+};
+
+}  // namespace flexarm
