@@ -25,10 +25,11 @@ struct RestToRest {
 struct ProfileOptions {
   int degree = 0;
   int robust_order = 1;
-  /// For a transfer to rest (plan_state_to_state): carry the initial state by its free response
-  /// (state_to_state_profile.hpp) rather than by the boundary derivatives of eq. (10). Its window of T reaches
-  /// beyond 100 s where eq. (10)'s ends below 1 s; its table has more pieces and a higher degree.
-  bool free_response = false;
+  /// For a transfer to rest (plan_state_to_state): carry the initial state by the boundary derivatives of
+  /// eq. (10) (a Hermite polynomial) instead of by its free response (state_to_state_profile.hpp). For comparison:
+  /// its window of T ends below 1 s for six modes where the free response's reaches beyond 100 s, but its table
+  /// has the polynomial's degree and one piece. A transfer to a moving final state always takes eq. (10).
+  bool hermite = false;
 };
 
 /// Zero derivatives up to order 2 m n_e + 1 at both ends: degree 4 m n_e + 3 (eq. (13) needs no more).

@@ -64,9 +64,12 @@ bool is_at_rest(const ArmState<Scalar, Modes>& state) {
 
 }  // namespace detail
 
-/// A state-to-state transfer in time `duration` (Sect. III): both states are mapped to the boundary values of y and
-/// its first 2 n_e + 1 derivatives (eq. (10)); the profile is the rest-to-rest polynomial between the two output
-/// values plus the Hermite polynomial that carries the remaining derivatives (higher ones zero up to (degree-1)/2).
+/// A state-to-state transfer in time `duration` (Sect. III). To a rest state the initial state is carried by its
+/// free response, blended out over the move (state_to_state_profile.hpp): its torque does not grow with omega_i T.
+/// Between rest states it is the rest-to-rest polynomial. To a moving final state (or with options.hermite) both
+/// states are mapped to the boundary values of y and its first 2 n_e + 1 derivatives (eq. (10)); the profile is
+/// the rest-to-rest polynomial between the two output values plus the Hermite polynomial that carries the
+/// remaining derivatives (higher ones zero up to (degree-1)/2).
 /// @throws InvalidInput for a bad state, duration, degree, or a robust order other than 1; NumericalLimit when the
 /// plan overflows or misses either state by more than 1e-6 of the transfer.
 template <class Scalar, int Modes>
@@ -84,7 +87,7 @@ Plan<Scalar, Modes> plan_state_to_state(const ModalModel<Scalar, Modes>& model,
   const int degree = detail::resolve_degree(options, n);
   const int half_order = (degree - 1) / 2;
 
-  if (options.free_response && detail::is_at_rest(final_state)) {
+  if (!options.hermite && detail::is_at_rest(final_state) && !detail::is_at_rest(initial)) {
     // The free response carries the initial state (state_to_state_profile.hpp). It is no polynomial: a table
     // piece of degree N resolves the step (degree + 1, with the rigid slope) times an oscillation of phase P
     // when N >= degree + 1 + P / 2 + kResolutionMargin; one piece if that fits below kMaxCoefficients.

@@ -216,7 +216,8 @@ void bind_plan(py::module_& module) {
       },
       py::arg("model"), py::arg("initial"), py::arg("final"), py::arg("duration"), py::arg("degree") = 0,
       "plan_state_to_state(model, initial, final, duration, degree=0) -> Plan\n\n"
-      "A transfer between two ArmStates in duration T [s] (Sect. III, eq. (10)). Raises InvalidInput for a bad\n"
+      "A transfer between two ArmStates in duration T [s] (Sect. III). To a rest state the initial state is\n"
+      "carried by its free response (docs/state_to_state.md); to a moving one by eq. (10). Raises InvalidInput for a bad\n"
       "state, duration or degree; NumericalLimit when the plan misses either state by more than 1e-6 of the move.");
 
   module.def(

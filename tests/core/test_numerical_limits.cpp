@@ -93,6 +93,11 @@ TEST_CASE("a duration too short for double: NumericalLimit; just above the limit
 
 using flexarm::testing::vibrating_state;
 
+namespace {
+// The state-to-state limits below are those of eq. (10)'s Hermite profile (docs/state_to_state.md).
+const flexarm::ProfileOptions kHermite{0, 1, true};
+}  // namespace
+
 TEST_CASE("state-to-state: NumericalLimit outside the window of T where the end states are accurate", "[limits]") {
   // Six modes, from a vibrating state to rest 1.1 rad away. Too short, theta swings far beyond the move (as for
   // rest-to-rest); too long, the boundary derivatives (omega_i T)^k of eq. (10) make y_d and the torque huge and
@@ -102,15 +107,15 @@ TEST_CASE("state-to-state: NumericalLimit outside the window of T where the end 
   const auto initial = vibrating_state(n);
   const auto target = flexarm::ArmState<double>::rest(1.2, n);
   for (const double too_far : {0.03, 2.0}) {
-    CHECK_THROWS_AS(flexarm::plan_state_to_state(model, initial, target, too_far), NumericalLimit);
-    CHECK_THROWS_WITH(flexarm::plan_state_to_state(model, initial, target, too_far),
+    CHECK_THROWS_AS(flexarm::plan_state_to_state(model, initial, target, too_far, kHermite), NumericalLimit);
+    CHECK_THROWS_WITH(flexarm::plan_state_to_state(model, initial, target, too_far, kHermite),
                       Contains("cannot be computed accurately") && Contains("from the state asked for"));
   }
   // Inside the window: the plan ends at rest, confirmed without the plan's states or its own integration by the
   // tests' Duhamel quadrature of its torque from the initial state. Bound: the guard's, 1e-6 of the transfer
   // (1.1 rad) in joint-angle units.
   const double T = 0.2;
-  const auto plan = flexarm::plan_state_to_state(model, initial, target, T);
+  const auto plan = flexarm::plan_state_to_state(model, initial, target, T, kHermite);
   CHECK(std::abs(plan.final_state().angle - target.angle) <= 1e-6 * 1.1);
   for (int i = 0; i < n; ++i) {
     const auto end = flexarm::testing::mode_response<double>(
@@ -128,7 +133,7 @@ TEST_CASE("the guard integrates the torque: tabulated states at rest do not suff
   const int n = 10;
   const auto model = ModalModel<double>::from_arm(flexarm::paper_arm<double>(), n);
   CHECK_THROWS_WITH(
-      flexarm::plan_state_to_state(model, vibrating_state(n), flexarm::ArmState<double>::rest(1.2, n), 0.2),
+      flexarm::plan_state_to_state(model, vibrating_state(n), flexarm::ArmState<double>::rest(1.2, n), 0.2, kHermite),
       Contains("cannot be computed accurately") && Contains("it would end"));
 }
 

@@ -120,6 +120,9 @@ void require_all_below(const std::vector<std::pair<std::string, double>>& errors
   }
 }
 
+// The Hermite transfer of eq. (10): one piece of the polynomial's degree, as these tables are sized.
+const flexarm::ProfileOptions kHermite{0, 1, true};
+
 const flexarm::Plan<double>& paper_plan() {
   static const auto plan = flexarm::plan_rest_to_rest(paper_model(), flexarm::RestToRest<double>{0, kQuarterTurn, 2});
   return plan;
@@ -177,11 +180,24 @@ TEST_CASE("multi-piece, state-to-state and damped plans fill general (not parity
     auto initial = flexarm::ArmState<double>::rest(0, 3);
     initial.deflection << 1e-3, -2e-4, 1e-5;
     const auto final_state = flexarm::ArmState<double>::rest(kQuarterTurn, 3);
-    const auto plan = flexarm::plan_state_to_state(paper_model(), initial, final_state, 2.0);
+    const auto plan = flexarm::plan_state_to_state(paper_model(), initial, final_state, 2.0, kHermite);
     Table<double, 3, 1, 20> table{};
     flexarm::embedded::fill_plan_table(plan, table);
     CHECK_FALSE(table.parity_split);
     require_all_below(relative_errors(plan, table), 1e-14);
+  }
+  SECTION("state to state from a vibrating state by the free response (the default)") {
+    auto initial = flexarm::ArmState<double>::rest(0, 3);
+    initial.deflection << 1e-3, -2e-4, 1e-5;
+    const auto plan = flexarm::plan_state_to_state(paper_model(), initial,
+                                                   flexarm::ArmState<double>::rest(kQuarterTurn, 3), 2.0);
+    // One piece of degree 19 + 25 + omega_3 T / 2 = 188 (state_to_state.hpp).
+    REQUIRE(plan.degree() == 188);
+    static Table<double, 3, 1, 189> table{};
+    flexarm::embedded::fill_plan_table(plan, table);
+    CHECK_FALSE(table.parity_split);
+    // 189 terms summed by Clenshaw in another order than the Plan's (measured 1.1e-13): 1e-12 of each scale.
+    require_all_below(relative_errors(plan, table), 1e-12);
   }
   SECTION("damped modes") {
     const auto model = paper_model().with_damping(Eigen::Vector3d(0.02, 0.01, 0.005));
@@ -198,7 +214,7 @@ TEST_CASE("outside [0, T] a table holds the boundary state as the Plan does", "[
   auto initial = flexarm::ArmState<double>::rest(0, 3);
   initial.deflection << 1e-3, -2e-4, 1e-5;  // a vibrating start: the free-motion deflection acceleration shows
   const auto plan = flexarm::plan_state_to_state(paper_model(), initial,
-                                                 flexarm::ArmState<double>::rest(kQuarterTurn, 3), 2.0);
+                                                 flexarm::ArmState<double>::rest(kQuarterTurn, 3), 2.0, kHermite);
   Table<double, 3, 1, 20> table{};
   flexarm::embedded::fill_plan_table(plan, table);
   const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();

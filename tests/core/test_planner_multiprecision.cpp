@@ -101,11 +101,10 @@ TEST_CASE("a transfer from a vibrating state to rest matches its 50-digit plan t
     wide_initial.angle_rate = Wide(initial.angle_rate);
     wide_initial.deflection = initial.deflection.cast<Wide>();
     wide_initial.deflection_rate = initial.deflection_rate.cast<Wide>();
-    const flexarm::ProfileOptions free_response{0, 1, true};
     const auto plan =
-        flexarm::plan_state_to_state(model, initial, flexarm::ArmState<double>::rest(1.2, n), T, free_response);
+        flexarm::plan_state_to_state(model, initial, flexarm::ArmState<double>::rest(1.2, n), T);
     const auto reference = flexarm::plan_state_to_state(
-        widen(model), wide_initial, flexarm::ArmState<Wide>::rest(Wide(1.2), n), Wide(T), free_response);
+        widen(model), wide_initial, flexarm::ArmState<Wide>::rest(Wide(1.2), n), Wide(T));
     double worst = 0;
     for (int k = 0; k <= 1000; ++k) {
       const double t = T * k / 1000;

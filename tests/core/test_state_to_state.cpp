@@ -95,62 +95,61 @@ TEST_CASE("state-to-state rejects bad states and options", "[state_to_state][err
   CHECK_THROWS_WITH(flexarm::plan_state_to_state(model, rest, rest, -1.0), Contains("duration = -1"));
 }
 
-namespace {
-const flexarm::ProfileOptions kFreeResponse{0, 1, true};
-
-}  // namespace
-
-TEST_CASE("state-to-state to rest: from 0.1 s to 100 s, the free response carries the initial state",
+TEST_CASE("state-to-state to rest: the window of T for n_e = 1, 3, 6 and 10, by the free response",
           "[state_to_state]") {
-  // The Hermite profile of eq. (10) (the default) is refused outside 0.058-0.84 s for n_e = 6.
-  // Checked independently of the plan's own states and its integration: Duhamel's integral of the torque from the
-  // initial state (30-point Gauss panels of about a radian of the fastest mode), and J theta'' = tau along the plan.
-  // Bound: 1e-9 of the 1.1 rad move in joint-angle units (the end check accepts 1e-6; measured below 4e-11).
-  for (const int n : {3, 6}) {
+  // The Hermite profile of eq. (10) (ProfileOptions::hermite) is refused outside 0.058-0.84 s for n_e = 6 and at
+  // every T for n_e = 10 (test_numerical_limits.cpp). Here each end of the free response's window, to rest 1.1 rad
+  // away. Bound: 1e-9 of the move in joint-angle units (the end check accepts 1e-6; measured below 4e-11). The final
+  // state by the exact integration of the torque (torque_response.hpp); for T <= 1 s also, independently of it, by Duhamel's integral
+  // (30-point Gauss panels of about a radian of the fastest mode). J theta'' = tau along the plan. n_e = 10 at 100 s
+  // plans in some 12 s (435 pieces of degree 255): measured for docs/state_to_state.md, not here.
+  const std::pair<int, double> cases[] = {{1, 0.05}, {1, 100.0}, {3, 0.1}, {3, 100.0}, {6, 0.1},
+                                          {6, 100.0}, {10, 0.1}, {10, 3.0}};
+  for (const auto& [n, T] : cases) {
+    INFO("n_e = " << n << ", T = " << T);
     const auto model = ModalModel<double>::from_arm(flexarm::paper_arm<double>(), n);
     const auto initial = vibrating_state(n);
-    for (const double T : {0.1, 1.0, 100.0}) {
-      INFO("n_e = " << n << ", T = " << T);
-      const auto plan =
-          flexarm::plan_state_to_state(model, initial, ArmState<double>::rest(1.2, n), T, kFreeResponse);
-      auto sample = plan.make_sample();
-      for (int k = 0; k <= 50; ++k) {
-        plan.evaluate(T * k / 50, sample);
-        CHECK(model.total_inertia() * sample.angle_acceleration ==
-              Approx(sample.torque).epsilon(0).margin(1e-9 * plan.peak_torque()));
-      }
-      CHECK(std::abs(plan.final_state().angle - 1.2) <= 1e-9 * 1.1);
-      const int panels = std::max(400, static_cast<int>(model.frequencies()(n - 1) * T));
-      for (int i = 0; i < n; ++i) {
-        const auto end = flexarm::testing::mode_response<double>(
-            [&](double t) { return plan.torque(t); }, model.frequencies()(i), 0.0, model.input_gains()(i), T,
-            initial.deflection(i), initial.deflection_rate(i), panels);
-        CHECK(std::abs(model.input_gains()(i) * end.deflection) <= 1e-9 * 1.1);
-        CHECK(std::abs(model.input_gains()(i) * end.deflection_rate) * T <= 1e-9 * 1.1);
-      }
+    const auto plan = flexarm::plan_state_to_state(model, initial, ArmState<double>::rest(1.2, n), T);
+    auto sample = plan.make_sample();
+    for (int k = 0; k <= 50; ++k) {
+      plan.evaluate(T * k / 50, sample);
+      CHECK(model.total_inertia() * sample.angle_acceleration ==
+            Approx(sample.torque).epsilon(0).margin(1e-9 * plan.peak_torque()));
     }
-  }
-}
-
-TEST_CASE("state-to-state to rest with ten modes and with damping", "[state_to_state]") {
-  // Ten modes at 0.1 s and 10 s (100 s takes some 10 s of planning: the table then has 435 pieces of degree 255);
-  // a damped model through eq. (14). Each plan passed the end check; here its final state by the exact integration
-  // of its torque (torque_response.hpp), to 1e-9 of the move.
-  const auto ten = ModalModel<double>::from_arm(flexarm::paper_arm<double>(), 10);
-  const auto damped =
-      ModalModel<double>::from_arm(flexarm::paper_arm<double>(), 3).with_damping(Eigen::Vector3d(0.02, 0.05, 0.1));
-  for (const auto& [model, T] : {std::pair{ten, 0.1}, std::pair{ten, 10.0}, std::pair{damped, 0.1},
-                                 std::pair{damped, 30.0}}) {
-    const int n = model.modes();
-    INFO("n_e = " << n << ", T = " << T);
-    const auto initial = vibrating_state(n);
-    const auto plan =
-        flexarm::plan_state_to_state(model, initial, ArmState<double>::rest(1.2, n), T, kFreeResponse);
-    const auto reached = plan.response_to_torque(initial);
+    // At 1e-11 in each delta_i (1.4e-10 in joint-angle units) the cheaper method mostly does.
+    double unvouched = 0;
+    const auto reached = plan.response_to_torque(initial, 1e-11, &unvouched);
+    CHECK(unvouched <= 1e-10);
     CHECK(std::abs(reached.angle - 1.2) <= 1e-9 * 1.1);
     CHECK(std::abs(reached.angle_rate) * T <= 1e-9 * 1.1);
     CHECK(model.input_gains().cwiseProduct(reached.deflection).cwiseAbs().maxCoeff() <= 1e-9 * 1.1);
     CHECK(model.input_gains().cwiseProduct(reached.deflection_rate).cwiseAbs().maxCoeff() * T <= 1e-9 * 1.1);
+    if (T > 1) continue;
+    const int panels = std::max(400, static_cast<int>(model.frequencies()(n - 1) * T));
+    for (int i = 0; i < n; ++i) {
+      const auto end = flexarm::testing::mode_response<double>(
+          [&](double t) { return plan.torque(t); }, model.frequencies()(i), 0.0, model.input_gains()(i), T,
+          initial.deflection(i), initial.deflection_rate(i), panels);
+      CHECK(std::abs(model.input_gains()(i) * end.deflection) <= 1e-9 * 1.1);
+      CHECK(std::abs(model.input_gains()(i) * end.deflection_rate) * T <= 1e-9 * 1.1);
+    }
+  }
+}
+
+TEST_CASE("state-to-state to rest with damping (eq. (14)), at a short and a long T", "[state_to_state]") {
+  // Each plan passed the end check; here its final state by the exact integration of its torque
+  // (torque_response.hpp), to 1e-9 of the move.
+  const auto damped =
+      ModalModel<double>::from_arm(flexarm::paper_arm<double>(), 3).with_damping(Eigen::Vector3d(0.02, 0.05, 0.1));
+  for (const double T : {0.1, 30.0}) {
+    INFO("T = " << T);
+    const auto initial = vibrating_state(3);
+    const auto plan = flexarm::plan_state_to_state(damped, initial, ArmState<double>::rest(1.2, 3), T);
+    const auto reached = plan.response_to_torque(initial);
+    CHECK(std::abs(reached.angle - 1.2) <= 1e-9 * 1.1);
+    CHECK(std::abs(reached.angle_rate) * T <= 1e-9 * 1.1);
+    CHECK(damped.input_gains().cwiseProduct(reached.deflection).cwiseAbs().maxCoeff() <= 1e-9 * 1.1);
+    CHECK(damped.input_gains().cwiseProduct(reached.deflection_rate).cwiseAbs().maxCoeff() * T <= 1e-9 * 1.1);
   }
 }
 
@@ -162,8 +161,8 @@ TEST_CASE("state-to-state to rest is the rest-to-rest move plus the state's own 
   const auto initial = vibrating_state(n);
   for (const double T : {0.3, 10.0}) {
     const auto to_goal = ArmState<double>::rest(1.2, n), to_start = ArmState<double>::rest(0.1, n);
-    const auto plan = flexarm::plan_state_to_state(model, initial, to_goal, T, kFreeResponse);
-    const auto stop = flexarm::plan_state_to_state(model, initial, to_start, T, kFreeResponse);
+    const auto plan = flexarm::plan_state_to_state(model, initial, to_goal, T);
+    const auto stop = flexarm::plan_state_to_state(model, initial, to_start, T);
     const auto rest = flexarm::plan_rest_to_rest(model, flexarm::RestToRest<double>{0.1, 1.2, T});
     const double scale = rest.peak_torque() + stop.peak_torque();
     for (int k = 0; k <= 400; ++k) {
