@@ -4,6 +4,7 @@
 
 #include <flexarm/embedded/from_plan.hpp>
 #include <flexarm/embedded/plan_table.hpp>
+#include <flexarm/embedded/replan_table.hpp>
 #include <flexarm/flexarm.hpp>
 #include <flexarm/planner.hpp>
 
@@ -29,6 +30,52 @@ void plan_flexarm(benchmark::State& state) {
   }
 }
 BENCHMARK(plan_flexarm)->Arg(3)->Arg(10)->Arg(20)->Unit(benchmark::kMicrosecond);
+
+// Replanning (replan.hpp) from a knocked state at t_now = range / 10 s of the paper's 2 s move, n_e = 3, beside a
+// fresh rest-to-rest plan of the same remaining time.
+flexarm::ArmState<double> knocked_state(const flexarm::Plan<double>& plan, double t) {
+  auto sample = plan.make_sample();
+  plan.evaluate(t, sample);
+  auto state = flexarm::ArmState<double>::rest(sample.angle, 3);
+  state.angle_rate = sample.angle_rate + 0.2;
+  state.deflection = sample.deflection + Eigen::Vector3d(1e-3, -3e-4, 5e-5);
+  state.deflection_rate = sample.deflection_rate + Eigen::Vector3d(0.04, -0.03, 0.02);
+  return state;
+}
+
+void replan_flexarm(benchmark::State& state) {
+  const double t_now = static_cast<double>(state.range(0)) / 10;
+  const auto plan = flexarm::plan_rest_to_rest(model_with(3), flexarm::RestToRest<double>{0, kQuarterTurn, 2.0});
+  const auto measured = knocked_state(plan, t_now);
+  for (auto _ : state) {
+    auto next = flexarm::replan(plan, t_now, measured);
+    benchmark::DoNotOptimize(next.peak_torque());
+  }
+}
+BENCHMARK(replan_flexarm)->Name("replan/modes:3/t_now_tenths")->Arg(10)->Arg(18)->Unit(benchmark::kMicrosecond);
+
+void replan_into_table(benchmark::State& state) {
+  const double t_now = static_cast<double>(state.range(0)) / 10;
+  const auto plan = flexarm::plan_rest_to_rest(model_with(3), flexarm::RestToRest<double>{0, kQuarterTurn, 2.0});
+  const auto measured = knocked_state(plan, t_now);
+  static flexarm::embedded::PlanTable<float, 3, 1, 128> table{};
+  for (auto _ : state) {
+    flexarm::embedded::replan_into_table(plan, t_now, measured, table);
+    benchmark::DoNotOptimize(table.peak_torque);
+  }
+}
+BENCHMARK(replan_into_table)->Name("replan_into_table/float/modes:3/t_now_tenths")->Arg(10)->Arg(18)
+    ->Unit(benchmark::kMicrosecond);
+
+void fresh_plan_of_remaining_time(benchmark::State& state) {
+  const double remaining = 2.0 - static_cast<double>(state.range(0)) / 10;
+  for (auto _ : state) {
+    auto plan = flexarm::plan_rest_to_rest(model_with(3), flexarm::RestToRest<double>{0, kQuarterTurn, remaining});
+    benchmark::DoNotOptimize(plan.peak_torque());
+  }
+}
+BENCHMARK(fresh_plan_of_remaining_time)->Name("rest_to_rest/modes:3/t_now_tenths")->Arg(10)->Arg(18)
+    ->Unit(benchmark::kMicrosecond);
 
 void plan_naive(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));

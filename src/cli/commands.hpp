@@ -60,6 +60,9 @@ struct SimulateOptions {
   double kp = 0, kd = 0;                 ///< joint PD gains of eq. (15) [N m/rad], [N m s/rad]
   double settle = 1;                     ///< simulated time after T [s]
   std::optional<double> torque_limit;    ///< actuator saturation [N m]
+  std::optional<double> disturbance_time;     ///< start of a torque pulse on the plant [s]
+  std::optional<double> disturbance_impulse;  ///< its impulse [N m s] (over simulation::TorquePulse's width)
+  std::optional<double> replan_at;            ///< replan from the plant's state at this time [s]
 };
 
 /// --format's value checked against the command's formats: `format`, or the first allowed when it is empty.

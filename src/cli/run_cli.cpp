@@ -132,6 +132,13 @@ void add_simulate_options(CLI::App& app, cli::SimulateOptions& sim) {
       ->check(non_negative)->group(control)->type_name("S");
   app.add_option("--torque-limit", sim.torque_limit, "actuator saturation |tau| <= LIMIT [N m]")
       ->check(positive)->group(control)->type_name("LIMIT");
+  const char* replanning = "Disturbance and replanning (docs/state_to_state.md)";
+  app.add_option("--disturbance-time", sim.disturbance_time, "start of a 1 ms torque pulse on the plant, in [0, T) [s]")
+      ->group(replanning)->type_name("S");
+  app.add_option("--disturbance-torque-impulse", sim.disturbance_impulse, "the pulse's impulse [N m s]")
+      ->group(replanning)->type_name("N_M_S");
+  app.add_option("--replan-at", sim.replan_at, "replan from the plant's state at this time in (0, T) [s]")
+      ->group(replanning)->type_name("S");
 }
 
 /// What the command line sets for one subcommand: each subcommand has its own, as CLI11 binds every flag to a
@@ -175,7 +182,8 @@ const Subcommand kSubcommands[] = {
     {"simulate", "the plan run through the CVODE simulator, with residual vibration after T",
      "csv (default) or json (summary and modal data)",
      "The residual summary goes to stderr (to stdout when -o is given).\n"
-     "Example: flexarm simulate --plant-modes 6 --stiffness-scale 0.9 --kp 20 --kd 1 -o run.csv",
+     "Example: flexarm simulate --plant-modes 6 --stiffness-scale 0.9 --kp 20 --kd 1 -o run.csv\n"
+     "Example: flexarm simulate --disturbance-time 0.8 --disturbance-torque-impulse 0.05 --replan-at 0.9",
      [](CLI::App& app, CommandLine& line) {
        add_plan_options(app, line.plan);
        add_simulate_options(app, line.simulate);

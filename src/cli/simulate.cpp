@@ -1,10 +1,13 @@
 // flexarm simulate: the plan run through the CVODE simulator, on a plant that may differ from the model.
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <utility>
 #include <nlohmann/json.hpp>
 
 #include "cli_error.hpp"
 #include "commands.hpp"
+#include "flexarm/replan.hpp"
 #include "flexarm/simulation/laws.hpp"
 #include "flexarm/simulation/residual.hpp"
 #include "flexarm/simulation/simulator.hpp"
@@ -13,6 +16,7 @@
 #include "output.hpp"
 #include "plan_sampling.hpp"
 #include "report.hpp"
+#include "table.hpp"
 #include "version.hpp"
 
 namespace flexarm::cli {
@@ -97,6 +101,97 @@ std::string summary_text(const simulation::ResidualSummary& summary, const simul
   return text;
 }
 
+/// The disturbance and replanning flags checked against the plan: a pulse inside the move, a replanning time inside
+/// it and after the pulse.
+std::optional<simulation::TorquePulse> disturbance(const SimulateOptions& sim, double duration) {
+  const std::string move = "[0, T) = [0, " + format_number(duration) + ") s";
+  if (sim.replan_at && !(std::isfinite(*sim.replan_at) && *sim.replan_at > 0 && *sim.replan_at < duration))
+    throw UsageError("--replan-at = " + format_number(*sim.replan_at) + " must be a time in (0, T) = (0, " +
+                     format_number(duration) + ") s (during the move)");
+  if (sim.disturbance_time.has_value() != sim.disturbance_impulse.has_value())
+    throw UsageError("--disturbance-time and --disturbance-torque-impulse go together (the pulse's start and size)");
+  if (!sim.disturbance_time) return std::nullopt;
+  if (!(std::isfinite(*sim.disturbance_time) && *sim.disturbance_time >= 0 && *sim.disturbance_time < duration))
+    throw UsageError("--disturbance-time = " + format_number(*sim.disturbance_time) + " must be a time in " + move +
+                     " (during the move)");
+  if (!std::isfinite(*sim.disturbance_impulse))
+    throw UsageError("--disturbance-torque-impulse = " + format_number(*sim.disturbance_impulse) +
+                     " must be a finite impulse [N m s]");
+  simulation::TorquePulse pulse;
+  pulse.time = *sim.disturbance_time;
+  pulse.impulse = *sim.disturbance_impulse;
+  if (sim.replan_at && *sim.replan_at < pulse.time + pulse.width)
+    throw UsageError("--replan-at = " + format_number(*sim.replan_at) + " comes before the disturbance pulse ends at " +
+                     format_number(pulse.time + pulse.width) + " s: replan after it");
+  return pulse;
+}
+
+/// The plant's state as the model sees it: its first n_e modes (zeros for modes the plant lacks).
+ArmState<double> measured_state(const simulation::SimulationSample& s, int modes) {
+  ArmState<double> state = ArmState<double>::rest(s.angle, modes);
+  state.angle_rate = s.angle_rate;
+  const auto shared = std::min<Eigen::Index>(modes, s.deflection.size());
+  state.deflection.head(shared) = s.deflection.head(shared);
+  state.deflection_rate.head(shared) = s.deflection_rate.head(shared);
+  return state;
+}
+
+/// The run: the plan's law (with the pulse) up to --replan-at, then the replanned move's from there.
+struct Run {
+  simulation::SimulationResult result;
+  std::optional<Plan<double>> replanned;
+};
+
+Run run_plant(const Plan<double>& plan, const ModalModel<double>& plant, const ArmState<double>& initial,
+              const std::vector<double>& times, const SimulateOptions& sim,
+              const std::optional<simulation::TorquePulse>& pulse) {
+  simulation::SimulationOptions settings;
+  settings.breakpoints = {plan.duration()};
+  if (pulse) settings.breakpoints.insert(settings.breakpoints.end(), {pulse->time, pulse->time + pulse->width});
+  settings.torque_limit = sim.torque_limit;
+  const auto law_of = [&](const Plan<double>& p, double start) {
+    simulation::TorqueLaw law = sim.kp > 0 ? simulation::pd_feedforward_law(p, plant, sim.kp, sim.kd)
+                                           : simulation::feedforward_law(p);
+    if (start > 0) law = simulation::delayed_law(std::move(law), start);
+    return pulse ? simulation::with_torque_pulse(std::move(law), *pulse) : law;
+  };
+  Run run;
+  if (!sim.replan_at) {
+    run.result = simulation::simulate(plant, law_of(plan, 0), initial, times, settings);
+    return run;
+  }
+  const double at = *sim.replan_at;
+  std::vector<double> before, after{at};
+  for (const double t : times) (t < at ? before : after).push_back(t);
+  const bool on_grid = after.size() > 1 && after[1] == at;
+  if (on_grid) after.erase(after.begin());
+  before.push_back(at);
+  run.result = simulation::simulate(plant, law_of(plan, 0), initial, before, settings);
+  const simulation::SimulationSample at_replan = run.result.samples.back();
+  run.result.samples.pop_back();
+  try {
+    run.replanned = replan(plan, at, measured_state(at_replan, plan.model().modes()));
+  } catch (const NumericalLimit& error) {
+    throw Failure("replanning at --replan-at = " + format_number(at) + " s: " + error.what());
+  }
+  simulation::SimulationResult rest = simulation::simulate(plant, law_of(*run.replanned, at),
+                                                           measured_state(at_replan, plant.modes()), after, settings);
+  auto& samples = run.result.samples;
+  samples.insert(samples.end(), rest.samples.begin() + (on_grid ? 0 : 1), rest.samples.end());
+  run.result.saturated_samples = 0;
+  for (const auto& sample : samples) run.result.saturated_samples += sample.torque_saturated ? 1 : 0;
+  auto& stats = run.result.statistics;
+  stats.steps += rest.statistics.steps;
+  stats.rhs_evaluations += rest.statistics.rhs_evaluations;
+  stats.jacobian_evaluations += rest.statistics.jacobian_evaluations;
+  stats.linear_solver_setups += rest.statistics.linear_solver_setups;
+  stats.error_test_failures += rest.statistics.error_test_failures;
+  stats.nonlinear_convergence_failures += rest.statistics.nonlinear_convergence_failures;
+  stats.last_step = rest.statistics.last_step;
+  run.result.warnings.insert(run.result.warnings.end(), rest.warnings.begin(), rest.warnings.end());
+  return run;
+}
+
 }  // namespace
 
 void run_simulate(const CommonOptions& common, const PlanOptions& options, const SimulateOptions& sim) {
@@ -116,15 +211,14 @@ void run_simulate(const CommonOptions& common, const PlanOptions& options, const
   const ModalModel<double>& plant = plant_model.modal();
   const ArmState<double> initial = initial_state(plan, plant.modes(), sim);
 
-  simulation::SimulationOptions settings;
-  settings.breakpoints = {plan.duration()};
-  settings.torque_limit = sim.torque_limit;
+  const std::optional<simulation::TorquePulse> pulse = disturbance(sim, plan.duration());
   simulation::SimulationResult result;
+  std::optional<Plan<double>> replanned;
   simulation::ResidualSummary summary;
   try {
-    const simulation::TorqueLaw law = sim.kp > 0 ? simulation::pd_feedforward_law(plan, plant, sim.kp, sim.kd)
-                                                 : simulation::feedforward_law(plan);
-    result = simulation::simulate(plant, law, initial, times, settings);
+    Run run = run_plant(plan, plant, initial, times, sim, pulse);
+    result = std::move(run.result);
+    replanned = std::move(run.replanned);
     summary = simulation::summarize_residual(result, plant, plan.duration(), options.to_deg * kDegree);
   } catch (const InvalidInput& error) {
     throw UsageError(error.what());
@@ -148,7 +242,14 @@ void run_simulate(const CommonOptions& common, const PlanOptions& options, const
     plot = render_svg({torque, angles, modes}, common.plot);
   }
 
-  const std::string summary_lines = summary_text(summary, result, plan.duration(), sim.settle);
+  std::string summary_lines = summary_text(summary, result, plan.duration(), sim.settle);
+  if (pulse)
+    summary_lines += "disturbance: " + format_number(pulse->impulse) + " N m s over [" + format_number(pulse->time) +
+                     ", " + format_number(pulse->time + pulse->width) + "] s\n";
+  if (replanned)
+    summary_lines += "replanned at " + format_number(*sim.replan_at) + " s from the plant's state: peak |tau| " +
+                     format_number(replanned->peak_torque()) + " N m over the remaining " +
+                     format_number(replanned->duration()) + " s\n";
   std::string content;
   if (format == "csv") {
     content = to_csv(table);
@@ -174,6 +275,14 @@ void run_simulate(const CommonOptions& common, const PlanOptions& options, const
         {"plan", {{"duration", plan.duration()}, {"degree", plan.degree()}, {"peak_torque", plan.peak_torque()}}},
         {"control", {{"kp", sim.kp}, {"kd", sim.kd}}},
         {"residual", residual}};
+    if (pulse)
+      document["disturbance"] = {{"time", pulse->time}, {"impulse", pulse->impulse}, {"width", pulse->width}};
+    if (replanned)
+      document["replan"] = {{"at", *sim.replan_at},
+                            {"duration", replanned->duration()},
+                            {"degree", replanned->degree()},
+                            {"pieces", replanned->pieces()},
+                            {"peak_torque", replanned->peak_torque()}};
     content = dump(document);
   }
 

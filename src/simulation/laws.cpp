@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <memory>
+#include <utility>
 
 #include "flexarm/error.hpp"
 
@@ -28,6 +29,21 @@ TorqueLaw pd_feedforward_law(const Plan<double>& plan, const ModalModel<double>&
     const double clamped_rate = clamped_angle(plant, state.angle_rate, state.deflection_rate);
     return shared->torque(t) + kp * (desired.clamped_angle - clamped) + kd * (desired.clamped_angle_rate - clamped_rate);
   };
+}
+
+TorqueLaw with_torque_pulse(TorqueLaw law, const TorquePulse& pulse) {
+  detail::require(std::isfinite(pulse.time), "disturbance time", pulse.time, "a finite time [s]");
+  detail::require(std::isfinite(pulse.impulse), "disturbance impulse", pulse.impulse, "a finite impulse [N m s]");
+  detail::require(std::isfinite(pulse.width) && pulse.width > 0, "disturbance width", pulse.width,
+                  "a finite width > 0 [s]");
+  const double start = pulse.time, end = pulse.time + pulse.width, torque = pulse.impulse / pulse.width;
+  return [law = std::move(law), start, end, torque](double t, const ArmState<double>& state) {
+    return law(t, state) + (t >= start && t < end ? torque : 0.0);
+  };
+}
+
+TorqueLaw delayed_law(TorqueLaw law, double start) {
+  return [law = std::move(law), start](double t, const ArmState<double>& state) { return law(t - start, state); };
 }
 
 }  // namespace flexarm::simulation

@@ -20,4 +20,20 @@ TorqueLaw feedforward_law(const Plan<double>& plan);
 ///         calling the law with a state whose deflection size differs from `plant`'s mode count throws too.
 TorqueLaw pd_feedforward_law(const Plan<double>& plan, const ModalModel<double>& plant, double kp, double kd);
 
+/// A disturbance: a rectangular torque pulse of `impulse` [N m s] over [time, time + width] [s].
+struct TorquePulse {
+  double time = 0;
+  double impulse = 0;
+  /// 1 ms: a fifth of the period of the paper's 10th mode (253 Hz), so to the modes a plan acts on the pulse is
+  /// close to an impulse, yet CVODE resolves it in a few steps.
+  double width = 1e-3;
+};
+
+/// law + the pulse's torque impulse / width on [time, time + width). Pass breakpoints = {time, time + width}.
+/// @throws flexarm::InvalidInput when the time or impulse is not finite or the width is not finite and > 0.
+TorqueLaw with_torque_pulse(TorqueLaw law, const TorquePulse& pulse);
+
+/// law(t - start, state): a law built for a plan whose time 0 is `start` of the run (a replanned move).
+TorqueLaw delayed_law(TorqueLaw law, double start);
+
 }  // namespace flexarm::simulation
