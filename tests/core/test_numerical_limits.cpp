@@ -8,6 +8,7 @@
 #include <flexarm/planner.hpp>
 
 #include "modal_response.hpp"
+#include "vibrating_state.hpp"
 
 using Catch::Matchers::Contains;
 using flexarm::ModalModel;
@@ -90,17 +91,11 @@ TEST_CASE("a duration too short for double: NumericalLimit; just above the limit
   CHECK_NOTHROW(flexarm::plan_rest_to_rest(ten, flexarm::RestToRest<double>{0, quarter_turn, 0.6}, {0, 3}));
 }
 
+using flexarm::testing::vibrating_state;
+
 namespace {
-/// A deflected, moving state of n modes: theta' = 0.4 rad/s, delta_i = 2e-3 / (1 + i^2), delta_i' = 0.05 / (1 + i).
-flexarm::ArmState<double> vibrating_state(int n) {
-  auto state = flexarm::ArmState<double>::rest(0.1, n);
-  state.angle_rate = 0.4;
-  for (int i = 0; i < n; ++i) {
-    state.deflection(i) = 2e-3 / (1 + i * i);
-    state.deflection_rate(i) = 0.05 / (1 + i);
-  }
-  return state;
-}
+// The state-to-state limits below are those of eq. (10)'s Hermite profile (docs/state_to_state.md).
+const flexarm::ProfileOptions kHermite{0, 1, true};
 }  // namespace
 
 TEST_CASE("state-to-state: NumericalLimit outside the window of T where the end states are accurate", "[limits]") {
@@ -112,15 +107,15 @@ TEST_CASE("state-to-state: NumericalLimit outside the window of T where the end 
   const auto initial = vibrating_state(n);
   const auto target = flexarm::ArmState<double>::rest(1.2, n);
   for (const double too_far : {0.03, 2.0}) {
-    CHECK_THROWS_AS(flexarm::plan_state_to_state(model, initial, target, too_far), NumericalLimit);
-    CHECK_THROWS_WITH(flexarm::plan_state_to_state(model, initial, target, too_far),
+    CHECK_THROWS_AS(flexarm::plan_state_to_state(model, initial, target, too_far, kHermite), NumericalLimit);
+    CHECK_THROWS_WITH(flexarm::plan_state_to_state(model, initial, target, too_far, kHermite),
                       Contains("cannot be computed accurately") && Contains("from the state asked for"));
   }
   // Inside the window: the plan ends at rest, confirmed without the plan's states or its own integration by the
   // tests' Duhamel quadrature of its torque from the initial state. Bound: the guard's, 1e-6 of the transfer
   // (1.1 rad) in joint-angle units.
   const double T = 0.2;
-  const auto plan = flexarm::plan_state_to_state(model, initial, target, T);
+  const auto plan = flexarm::plan_state_to_state(model, initial, target, T, kHermite);
   CHECK(std::abs(plan.final_state().angle - target.angle) <= 1e-6 * 1.1);
   for (int i = 0; i < n; ++i) {
     const auto end = flexarm::testing::mode_response<double>(
@@ -138,7 +133,7 @@ TEST_CASE("the guard integrates the torque: tabulated states at rest do not suff
   const int n = 10;
   const auto model = ModalModel<double>::from_arm(flexarm::paper_arm<double>(), n);
   CHECK_THROWS_WITH(
-      flexarm::plan_state_to_state(model, vibrating_state(n), flexarm::ArmState<double>::rest(1.2, n), 0.2),
+      flexarm::plan_state_to_state(model, vibrating_state(n), flexarm::ArmState<double>::rest(1.2, n), 0.2, kHermite),
       Contains("cannot be computed accurately") && Contains("it would end"));
 }
 
