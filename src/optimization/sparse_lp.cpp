@@ -69,6 +69,7 @@ void SparseLp::start_at_bounds(const std::vector<double>& start) { impl_->start 
 
 int SparseLp::rows() const { return impl_->simplex.numberRows() + static_cast<int>(impl_->lower.size()); }
 int SparseLp::columns() const { return impl_->simplex.numberColumns(); }
+bool SparseLp::binding(int row) const { return impl_->simplex.getRowStatus(row) != ClpSimplex::basic; }
 
 LpSolution SparseLp::solve() {
   Impl& lp = *impl_;

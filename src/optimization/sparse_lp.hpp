@@ -32,6 +32,9 @@ class SparseLp {
   void start_at_bounds(const std::vector<double>& start);
   int rows() const;
   int columns() const;
+  /// Whether row `row` held at one of its bounds in the last solve (its slack nonbasic): the rows that shaped the
+  /// optimum, the others could go without changing it.
+  bool binding(int row) const;
 
   /// Maximises, by the dual simplex from the last basis (or the start given). The primal solution is in x when
   /// the status is optimal.

@@ -131,74 +131,141 @@ MinimumPeakResult minimum_peak_steps(const ModalModel<double>& model, const Rest
   return result;
 }
 
+namespace {
+
+/// The search over the period count of one control rate: peak(N) does not increase with N (a move padded with a
+/// step of zero torque stays rest-to-rest), so the answer is the fewest N with peak(N) <= tau_max.
+class PeriodSearch {
+ public:
+  struct Tried {
+    int steps = 0;
+    StepsOptimum optimum;
+    double peak = kUnbounded;  ///< [N m], +inf when infeasible
+  };
+
+  PeriodSearch(const ModalModel<double>& model, const RestToRestAngles& move, const MinimumTimeOptions& options,
+               double rate)
+      : model_(model), travel_(move.travel()), rate_(rate), tau_max_(options.torque_limit),
+        limits_{options.rate_limit, options.robustness},
+        longest_(static_cast<int>(std::min(1e5, std::floor(options.longest * rate)))) {}
+
+  /// Seeds the LPs with another search's band cuts and levels (a coarser rate's: the same spectrum).
+  void seed(std::vector<BandCut> cuts, std::vector<double> start) {
+    cuts_ = std::move(cuts);
+    start_ = std::move(start);
+  }
+
+  /// The fewest periods from a first guess, above `floor` (known infeasible) and up to `feasible_high` (known
+  /// feasible, when given); `low` is a guess of an infeasible count, tried when the answer comes next to it.
+  Tried fewest(int guess, int floor, int low, std::optional<int> feasible_high) {
+    std::optional<Tried> high;
+    bool low_known = low <= floor;
+    int high_steps = feasible_high.value_or(longest_ + 1);
+    int N = std::clamp(guess, low + 1, high_steps);
+    for (int round = 0; high_steps - low > 1 || !high; ++round) {
+      if (N > longest_)
+        throw InfeasibleLimits("no torque steps up to T = " + detail::format_value(longest_ / rate_) +
+                                   " s meet the limits" +
+                                   (limits_.robustness
+                                        ? std::string(" (the robustness band and tolerance cannot be met)")
+                                        : std::string()),
+                               std::nullopt);
+      Tried tried = peak_at(N);
+      // The N at which this LP's normalised peak would meet tau_max (peak ~ 1 / T^2 at a fixed shape): the
+      // shape changes slowly with N, so this lands within a period or two of the answer.
+      int next = 0;
+      if (tried.peak <= tau_max_) {
+        high_steps = N;
+        high = std::move(tried);
+        next = static_cast<int>(std::ceil(N * std::sqrt(high->peak / tau_max_)));
+      } else {
+        low = N;
+        low_known = true;
+        next = std::isfinite(tried.peak) ? static_cast<int>(std::ceil(N * std::sqrt(tried.peak / tau_max_)))
+                                         : static_cast<int>(std::ceil(N * 1.2));
+      }
+      if (high_steps - low <= 1 && high) {
+        if (low_known) break;
+        // The guessed low end was never tried: one below the answer must be.
+        next = low;
+        low = floor;
+        low_known = true;
+      }
+      // Bisection when the guess does not shrink the bracket fast enough.
+      if (round >= 3) next = low + (high_steps - low) / 2;
+      N = std::clamp(next, low + 1, std::max(low + 1, high_steps - 1));
+    }
+    low_ = low;
+    return std::move(*high);
+  }
+
+  int solves() const { return solves_; }
+  int low() const { return low_; }
+  const std::vector<BandCut>& cuts() const { return cuts_; }
+
+ private:
+  Tried peak_at(int N) {
+    const double T = N / rate_;
+    Tried tried{N, solve_steps(model_, N, T, travel_, limits_, &cuts_, &start_), kUnbounded};
+    solves_ += tried.optimum.solves;
+    if (tried.optimum.feasible) {
+      start_ = tried.optimum.levels;  // the next LP starts from these signs
+      tried.peak = model_.total_inertia() * std::abs(travel_) / (T * T) * tried.optimum.bound;
+    }
+    return tried;
+  }
+
+  const ModalModel<double>& model_;
+  double travel_, rate_, tau_max_;
+  StepsLimits limits_;
+  int longest_;
+  std::vector<BandCut> cuts_;
+  std::vector<double> start_;
+  int solves_ = 0, low_ = 0;
+};
+
+/// A coarser rate (a whole divisor of `rate`) whose search brackets this one's: still 8 samples a period of the
+/// highest mode, and at most a fifth of the periods.
+std::optional<int> coarsening(const ModalModel<double>& model, double rate, double rigid) {
+  const double highest = model.frequencies().maxCoeff() / (2 * boost::math::constants::pi<double>());
+  const int factor = static_cast<int>(std::floor(rate / std::max(8 * highest, 1.0)));
+  if (factor < 2 || rigid * rate < 600) return std::nullopt;
+  return std::min(factor, 5);
+}
+
+}  // namespace
+
 MinimumTimeResult minimum_time_steps(const ModalModel<double>& model, const RestToRestAngles& move,
                                      const MinimumTimeOptions& options) {
   const double rate = options.control_rate, travel = move.travel(), tau_max = options.torque_limit;
-  const double J = model.total_inertia();
-  const double rigid = rigid_bang_bang_time(J, travel, tau_max);
-  const StepsLimits limits = limits_of(options.rate_limit, options.robustness);
-  const int longest = static_cast<int>(std::min(1e5, std::floor(options.longest * rate)));
-  std::vector<BandCut> cuts;
-  std::vector<double> start;
-  int solves = 0;
-  struct Tried {
-    int steps;
-    StepsOptimum optimum;
-    double peak;  // [N m], +inf when infeasible
-  };
-  auto peak_at = [&](int N) {
-    const double T = N / rate;
-    Tried tried{N, solve_steps(model, N, T, travel, limits, &cuts, &start), kUnbounded};
-    if (tried.optimum.feasible) start = tried.optimum.levels;  // the next LP starts from these signs
-    solves += tried.optimum.solves;
-    if (tried.optimum.feasible) tried.peak = J * std::abs(travel) / (T * T) * tried.optimum.bound;
-    return tried;
-  };
+  const double rigid = rigid_bang_bang_time(model.total_inertia(), travel, tau_max);
   // No rest-to-rest move under tau_max is shorter than the rigid bang-bang: the bracket's infeasible end.
-  int low = std::max(2 * model.modes() + 1, static_cast<int>(std::floor(rigid * rate)));
-  double low_peak = kUnbounded;
-  std::optional<Tried> high;
-  int N = std::max(low + 1, static_cast<int>(std::ceil(1.03 * rigid * rate)));
-  while (!high) {
-    if (N > longest)
-      throw InfeasibleLimits("no torque steps up to T = " + detail::format_value(options.longest) +
-                                 " s meet the limits" +
-                                 (options.robustness ? std::string(" (the robustness band and tolerance cannot be met)")
-                                                     : std::string()),
-                             std::nullopt);
-    Tried tried = peak_at(N);
-    if (tried.peak <= tau_max) {
-      high = std::move(tried);
-      break;
-    }
-    low = N;
-    low_peak = tried.peak;
-    // peak ~ 1 / T^2 guesses the answer when the LP is feasible (a robust LP's peak falls faster: at most 20 %
-    // longer a step); otherwise a longer move.
-    const double guess = std::isfinite(tried.peak) ? std::min(N * std::sqrt(tried.peak / tau_max) * 1.01, N * 1.2)
-                                                   : N * 1.2;
-    N = std::max(N + 1, static_cast<int>(std::ceil(guess)));
+  const int low = std::max(2 * model.modes() + 1, static_cast<int>(std::floor(rigid * rate)));
+  PeriodSearch search(model, move, options, rate);
+  int solves = 0;
+  PeriodSearch::Tried best;
+  const auto factor = options.robustness ? coarsening(model, rate, rigid) : std::nullopt;
+  if (factor) {
+    // The robust search at rate / factor first: its plan is one at this rate too (each level held factor
+    // periods), so it bounds the answer from above, and its cuts and levels start this rate's LPs.
+    PeriodSearch coarse(model, move, options, rate / *factor);
+    const int coarse_low = std::max(2 * model.modes() + 1, static_cast<int>(std::floor(rigid * rate / *factor)));
+    const PeriodSearch::Tried bracket =
+        coarse.fewest(static_cast<int>(std::ceil(1.03 * rigid * rate / *factor)), coarse_low, coarse_low,
+                      std::nullopt);
+    solves += coarse.solves();
+    std::vector<double> start;
+    for (const double level : bracket.optimum.levels) start.insert(start.end(), static_cast<std::size_t>(*factor), level);
+    search.seed(coarse.cuts(), std::move(start));
+    const int high = bracket.steps * *factor;
+    best = search.fewest(high - *factor / 2, low, std::max(low, high - 2 * *factor), high);
+  } else {
+    best = search.fewest(static_cast<int>(std::ceil(1.03 * rigid * rate)), low, low, std::nullopt);
   }
-  // The fewest periods, by interpolation of log peak against log N (peak(N) does not increase: a move padded with
-  // a step of zero torque stays rest-to-rest) alternating with bisection.
-  for (int round = 0; high->steps - low > 1; ++round) {
-    int next = low + (high->steps - low) / 2;
-    if (round % 2 == 0 && std::isfinite(low_peak)) {
-      const double slope = std::log(low_peak / high->peak) / std::log(double(high->steps) / low);
-      next = static_cast<int>(std::ceil(high->steps * std::pow(high->peak / tau_max, 1 / slope)));
-    }
-    next = std::clamp(next, low + 1, high->steps - 1);
-    Tried tried = peak_at(next);
-    if (tried.peak <= tau_max) {
-      high = std::move(tried);
-    } else {
-      low = next;
-      low_peak = tried.peak;
-    }
-  }
-  const double T = high->steps / rate;
-  MinimumPeakResult best = steps_result(model, move.with_duration(T), high->optimum, tau_max);
-  return MinimumTimeResult{best, T, low / rate, rigid, solves};
+  solves += search.solves();
+  const double T = best.steps / rate;
+  MinimumPeakResult result = steps_result(model, move.with_duration(T), best.optimum, tau_max);
+  return MinimumTimeResult{result, T, search.low() / rate, rigid, solves};
 }
 
 }  // namespace internal

@@ -78,6 +78,7 @@ class StepsLp {
         lp_.add_row(cols, values, 0, kUnbounded);
       }
     }
+    first_cut_ = lp_.rows();
   }
 
   /// A cut of |S_i(omega)| <= beta t: the component of S along the direction `phase` (the direction S had where
@@ -108,6 +109,8 @@ class StepsLp {
   LpSolution solve() { return lp_.solve(); }
   void start_at(const std::vector<double>& signs) { lp_.start_at_bounds(signs); }
   int cuts() const { return cuts_; }
+  /// Whether the cut added j-th held at its bound at the last optimum.
+  bool cut_binding(int j) const { return lp_.binding(first_cut_ + j); }
   int rows() const { return lp_.rows(); }
 
  private:
@@ -128,6 +131,7 @@ class StepsLp {
   const StepsLimits& limits_;
   SparseLp lp_;
   int cuts_ = 0;
+  int first_cut_ = 0;
 };
 
 /// The local maxima of |S_i| / bound above 1 on a dense scan of mode i's band (0.05 rad of phase over the move
@@ -200,6 +204,14 @@ StepsOptimum solve_steps(const ModalModel<double>& model, int steps, double T, d
   std::vector<BandCut>& cuts = kept_cuts ? *kept_cuts : own;
   if (limits.robustness)
     for (const BandCut& cut : cuts) lp.add_cut(cut);
+  // The cuts the next LP starts from (a search over T): only those that held at this optimum, the others were
+  // passed on the way.
+  auto keep_binding = [&] {
+    std::vector<BandCut> binding;
+    for (std::size_t j = 0; j < cuts.size(); ++j)
+      if (lp.cut_binding(static_cast<int>(j))) binding.push_back(cuts[j]);
+    cuts = std::move(binding);
+  };
   StepsOptimum optimum;
   for (int round = 0; round < 200; ++round) {
     const LpSolution solution = lp.solve();
@@ -234,6 +246,7 @@ StepsOptimum solve_steps(const ModalModel<double>& model, int steps, double T, d
     const auto added = found.size();
     if (added == 0) break;
   }
+  if (limits.robustness) keep_binding();
   return optimum;
 }
 

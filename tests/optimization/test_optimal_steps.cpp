@@ -97,33 +97,36 @@ TEST_CASE("steps family, robust: every mode within V over the whole band", "[opt
     CHECK(best.residuals[2].percent <= 5 * (1 + 1e-6));  // -5 % and +5 % lie in the band
     CHECK(best.residuals[3].percent <= 5 * (1 + 1e-6));
   }
-  SECTION("minimum time under 1 N m, 200 Hz") {
-    MinimumTimeOptions options;
-    options.torque_limit = 1;
-    options.torque_family = TorqueFamily::steps;
-    options.control_rate = 200;
-    options.robustness = band;
-    const MinimumTimeResult result = minimum_time_plan(paper_model(), {0, kFinal}, options);
-    const double worst = worst_in_band(result.best.plan, band.band, 1.0, 2000);
-    WARN("robust steps minimum time " << result.duration << " s, worst in band " << worst << ", " << result.lp_solves
-                                      << " LPs");
-    CHECK(worst <= 0.05 * (1 + 1e-6));
-    CHECK(result.best.peak <= 1.0);
-    // Shorter than the smooth family's robust minimum time (1.8197 s, docs/optimization.md).
-    CHECK(result.duration < 1.8);
-    // The robust optimum for this controller: one period shorter, the lowest robust peak (a fresh LP, no cuts or
-    // start carried over from the search, the same absolute tolerances) exceeds tau_max. So the time is within one
-    // period (0.3 %) of the robust optimum, inside the brief's 1 %.
-    const int steps = static_cast<int>(std::lround(result.duration * 200));
-    MinimumPeakOptions shorter;
-    shorter.torque_family = TorqueFamily::steps;
-    shorter.control_rate = 200;
-    shorter.robustness = band;
-    shorter.robustness->fraction = 0;
-    shorter.robustness->tolerance = unshaped_bang_bang_tolerance(paper_model(), 1.0, 0.05);
-    const MinimumPeakResult one_less = minimum_peak_plan(paper_model(), {0, kFinal, (steps - 1) / 200.0}, shorter);
-    WARN("robust steps one period shorter: peak " << one_less.peak << " N m");
-    CHECK(one_less.peak > 1.0);
+  // 200 Hz searches at its own rate; 400 Hz (631 periods at the rigid bound) first at 200 Hz, then its own.
+  for (const double rate : {200.0, 400.0}) {
+    DYNAMIC_SECTION("minimum time under 1 N m, " << rate << " Hz") {
+      MinimumTimeOptions options;
+      options.torque_limit = 1;
+      options.torque_family = TorqueFamily::steps;
+      options.control_rate = rate;
+      options.robustness = band;
+      const MinimumTimeResult result = minimum_time_plan(paper_model(), {0, kFinal}, options);
+      const double worst = worst_in_band(result.best.plan, band.band, 1.0, 2000);
+      WARN("robust steps minimum time " << result.duration << " s, worst in band " << worst << ", "
+                                        << result.lp_solves << " LPs");
+      CHECK(worst <= 0.05 * (1 + 1e-6));
+      CHECK(result.best.peak <= 1.0);
+      // Shorter than the smooth family's robust minimum time (1.8197 s, docs/optimization.md).
+      CHECK(result.duration < 1.8);
+      // The robust optimum for this controller: one period shorter, the lowest robust peak (a fresh LP, no cuts or
+      // start carried over from the search, the same absolute tolerances) exceeds tau_max. So the time is within
+      // one period (0.3 % at 200 Hz) of the robust optimum, inside the brief's 1 %.
+      const int steps = static_cast<int>(std::lround(result.duration * rate));
+      MinimumPeakOptions shorter;
+      shorter.torque_family = TorqueFamily::steps;
+      shorter.control_rate = rate;
+      shorter.robustness = band;
+      shorter.robustness->fraction = 0;
+      shorter.robustness->tolerance = unshaped_bang_bang_tolerance(paper_model(), 1.0, 0.05);
+      const MinimumPeakResult one_less = minimum_peak_plan(paper_model(), {0, kFinal, (steps - 1) / rate}, shorter);
+      WARN("robust steps one period shorter: peak " << one_less.peak << " N m");
+      CHECK(one_less.peak > 1.0);
+    }
   }
 }
 
