@@ -134,12 +134,13 @@ class StepsLp {
   int first_cut_ = 0;
 };
 
-/// The local maxima of |S_i| / bound above 1 on a dense scan of mode i's band (0.05 rad of phase over the move
-/// between scan points, maxima placed by a parabola), as cuts in the direction of S there.
+/// The local maxima of |S_i| / bound above 1 on a scan of mode i's band (0.2 rad of phase over the move between
+/// scan points: S(lambda) = int tau~ e^(-i lambda x) over x in [0, 1] varies on a scale of 1 rad, so a parabola
+/// through three points places each maximum well inside kCutMargin), as cuts in the direction of S there.
 void add_band_excess(const StepsLp& lp, const std::vector<double>& levels, double T, double omega_i, double band,
                      int mode, std::vector<BandCut>& found) {
   const double low = omega_i * (1 - band), high = omega_i * (1 + band);
-  const int points = std::clamp(static_cast<int>(std::ceil((high - low) * T / 0.05)), 16, 20000);
+  const int points = std::clamp(static_cast<int>(std::ceil((high - low) * T / 0.2)), 16, 20000);
   std::vector<double> excess(static_cast<std::size_t>(points) + 1);
   auto omega_at = [&](double j) { return low + (high - low) * j / points; };
   for (int j = 0; j <= points; ++j) {
@@ -178,9 +179,15 @@ std::complex<double> steps_spectrum(const std::vector<double>& levels, double la
     return {sum / N, 0};
   }
   const Complex z = std::polar(1.0, -lambda / N);
-  Complex sum(0, 0);
-  for (int k = N - 1; k >= 0; --k) sum = sum * z + levels[static_cast<std::size_t>(k)];
-  return sum * (Complex(1, 0) - z) / Complex(0, lambda);
+  // In real arithmetic: std::complex's product checks for infinities at every step, which doubled the scan.
+  const double zr = z.real(), zi = z.imag();
+  double real = 0, imaginary = 0;
+  for (int k = N - 1; k >= 0; --k) {
+    const double next_real = real * zr - imaginary * zi + levels[static_cast<std::size_t>(k)];
+    imaginary = real * zi + imaginary * zr;
+    real = next_real;
+  }
+  return Complex(real, imaginary) * (Complex(1, 0) - z) / Complex(0, lambda);
 }
 
 StepsOptimum solve_steps(const ModalModel<double>& model, int steps, double T, double travel,

@@ -90,7 +90,7 @@ TEST_CASE("steps family, robust: every mode within V over the whole band", "[opt
     options.control_rate = 250;
     options.robustness = band;
     const MinimumPeakResult best = minimum_peak_plan(paper_model(), {0, kFinal, 2.0}, options);
-    // The LP scans 0.05 rad of phase over the move; here 2000 points a band (0.006 rad for the first mode).
+    // The LP scans 0.2 rad of phase over the move; here 2000 points a band (0.006 rad for the first mode).
     const double worst = worst_in_band(best.plan, band.band, best.reference_torque, 2000);
     WARN("robust steps minimum peak " << best.peak << " N m, worst in band " << worst);
     CHECK(worst <= 0.05 * (1 + 1e-6));
