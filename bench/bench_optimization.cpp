@@ -109,7 +109,11 @@ static void steps_robust_minimum_time(benchmark::State& state) {
   band.band = 0.15;
   band.fraction = 0.05;
   options.robustness = band;
-  for (auto _ : state) benchmark::DoNotOptimize(optimization::minimum_time_plan(model(3), kAngles, options));
+  for (auto _ : state) {
+    const auto result = optimization::minimum_time_plan(model(3), kAngles, options);
+    state.counters["T_s"] = result.duration;
+    state.counters["LPs"] = result.lp_solves;
+  }
 }
 BENCHMARK(steps_robust_minimum_time)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1);
 

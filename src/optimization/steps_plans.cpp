@@ -181,8 +181,9 @@ class PeriodSearch {
       } else {
         low = N;
         low_known = true;
-        next = std::isfinite(tried.peak) ? static_cast<int>(std::ceil(N * std::sqrt(tried.peak / tau_max_)))
-                                         : static_cast<int>(std::ceil(N * 1.2));
+        next = std::isfinite(tried.peak)
+                   ? static_cast<int>(std::ceil(N * std::min(std::sqrt(tried.peak / tau_max_), 1.2)))
+                   : static_cast<int>(std::ceil(N * 1.2));
       }
       if (high_steps - low <= 1 && high) {
         if (low_known) break;
@@ -191,8 +192,9 @@ class PeriodSearch {
         low = floor;
         low_known = true;
       }
-      // Bisection when the guess does not shrink the bracket fast enough.
-      if (round >= 3) next = low + (high_steps - low) / 2;
+      // Bisection when the guess does not shrink the bracket fast enough (once a feasible end is solved or known:
+      // before that, the guess grows the move at most 20 % a step).
+      if (round >= 3 && (high || feasible_high)) next = low + (high_steps - low) / 2;
       N = std::clamp(next, low + 1, std::max(low + 1, high_steps - 1));
     }
     low_ = low;
