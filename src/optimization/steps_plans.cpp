@@ -257,7 +257,8 @@ MinimumTimeResult minimum_time_steps(const ModalModel<double>& model, const Rest
                       std::nullopt);
     solves += coarse.solves();
     std::vector<double> start;
-    for (const double level : bracket.optimum.levels) start.insert(start.end(), static_cast<std::size_t>(*factor), level);
+    for (const double level : bracket.optimum.levels)
+      start.insert(start.end(), static_cast<std::size_t>(*factor), level);
     search.seed(coarse.cuts(), std::move(start));
     const int high = bracket.steps * *factor;
     best = search.fewest(high - *factor / 2, low, std::max(low, high - 2 * *factor), high);
