@@ -117,6 +117,8 @@ void check_state(const Peaks& peaks, const flexarm::ArmState<double>& got, const
   }
 }
 
+constexpr double kMaxStateToStatePhase = 2000;  // [rad]
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -143,6 +145,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::optional<flexarm::Plan<double>> plan;
     flexarm::ArmState<double> initial, final_state;
     if (state_to_state) {
+      // A transfer to rest tabulates one piece per ~400 rad of the highest mode's phase omega_n T (the free
+      // response): past 2000 rad one input would outlast the fuzzer's timeout under the sanitizers.
+      if (modes > 0 && std::isfinite(duration) && duration > 0 &&
+          model.frequencies().maxCoeff() * duration > kMaxStateToStatePhase)
+        return 0;
       initial = make_state(input, modes);
       final_state = make_state(input, modes);
       plan.emplace(flexarm::plan_state_to_state(model, initial, final_state, duration, options));

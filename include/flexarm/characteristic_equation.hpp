@@ -152,6 +152,8 @@ struct CharacteristicTerms {
     using std::exp;
     using std::sin;
     using std::tanh;
+    // In the body, not the initialiser list: the using-declarations let multiprecision types find their sin by ADL.
+    // cppcheck-suppress useInitializationList
     s = sin(b);
     c = cos(b);
     if (b < 1) {

@@ -36,7 +36,7 @@ LocalFit local_fit(const std::vector<Complex>& u, const std::vector<Complex>& y,
   Eigen::MatrixXcd basis(count, unknowns);
   Eigen::VectorXcd measured(count);
   for (int j = 0; j < count; ++j) {
-    const auto line = static_cast<std::size_t>(start + j);
+    const auto line = static_cast<std::size_t>(start) + static_cast<std::size_t>(j);
     const double offset = static_cast<double>(start + j - centre) / kHalfWindow;
     for (int d = 0; d <= kDegree; ++d) {
       const double power = std::pow(offset, d);
