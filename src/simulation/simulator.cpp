@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "flexarm/error.hpp"
@@ -145,6 +146,12 @@ void validate(const ModalModel<double>& plant, const TorqueLaw& law, const ArmSt
   detail::require(std::isfinite(initial.angle_rate), "initial.angle_rate", initial.angle_rate, "a finite value");
 }
 
+// Whether CVODE can integrate from a to b: it refuses an interval under 2 rounding errors of the times
+// (CV_TOO_CLOSE); 16 leaves a margin for the times it computes itself.
+bool apart(double a, double b) {
+  return std::abs(b - a) > 16 * std::numeric_limits<double>::epsilon() * std::max(std::abs(a), std::abs(b));
+}
+
 }  // namespace
 
 SimulationResult simulate(const ModalModel<double>& plant, const TorqueLaw& law, const ArmState<double>& initial,
@@ -164,8 +171,11 @@ SimulationResult simulate(const ModalModel<double>& plant, const TorqueLaw& law,
   for (double b : options.breakpoints)
     if (b > t0 && b < t_end) breaks.push_back(b);
   std::sort(breaks.begin(), breaks.end());
-  breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
   breaks.push_back(t_end);  // the last stop: CVODE never steps past the end of the run
+  // Times a few rounding errors apart are one time to CVODE (CV_TOO_CLOSE): one stop for each such group.
+  breaks.erase(std::unique(breaks.begin(), breaks.end(), [](double a, double b) { return !apart(a, b); }),
+               breaks.end());
+  breaks.back() = t_end;
 
   Cvode::Settings settings;
   settings.relative_tolerance = options.relative_tolerance;
@@ -199,13 +209,14 @@ SimulationResult simulate(const ModalModel<double>& plant, const TorqueLaw& law,
       // Cross every breakpoint up to the target: stop exactly there, restart with a fresh history.
       while (next_break + 1 < breaks.size() && breaks[next_break] <= target) {
         const double b = breaks[next_break];
-        integrator.advance(b);
+        if (apart(integrator.time(), b)) integrator.advance(b);
         const Eigen::VectorXd state = integrator.state();
         integrator.initialize(b, state);
         ++next_break;
         integrator.set_stop_time(breaks[next_break]);
       }
-      if (target > integrator.time()) integrator.advance(target);
+      // A target a few rounding errors past the state (a breakpoint next to a sample time) is that state.
+      if (target > integrator.time() && apart(integrator.time(), target)) integrator.advance(target);
       result.samples.push_back(system.sample(target, integrator.state(), plant));
     }
   }

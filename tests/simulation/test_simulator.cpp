@@ -178,6 +178,31 @@ TEST_CASE("a breakpoint at a torque step keeps the piecewise closed form") {
   CHECK(steps < steps_across);  // CVODE does not have to find the kink by rejecting steps
 }
 
+TEST_CASE("breakpoints a rounding error from a sample time, an end or each other") {
+  const auto plant = identified_plant();
+  const double J = plant.total_inertia(), t_step = 0.6;
+  const auto law = [t_step](double t, const ArmState<double>&) { return t < t_step ? 1.0 : 0.0; };
+  const auto times = uniform_times(0, 1.5, 150);  // times[60] == 0.6 exactly
+  const double below = std::nextafter(t_step, 0.0), above = std::nextafter(t_step, 1.0);
+  const double last = std::nextafter(1.5, 0.0);
+  for (const auto& breakpoints : std::vector<std::vector<double>>{
+           {below}, {above}, {below, t_step, above}, {times[1], std::nextafter(times[1], 1.0)}, {last}}) {
+    SimulationOptions options;
+    options.breakpoints = breakpoints;
+    options.breakpoints.push_back(t_step);
+    const auto result = simulate(plant, law, {}, times, options);
+    REQUIRE(result.samples.size() == times.size());
+    double error = 0;
+    for (const auto& s : result.samples) {
+      const double t = s.time;
+      const double exact = t < t_step ? t * t / (2 * J) : t_step * t_step / (2 * J) + t_step / J * (t - t_step);
+      error = std::max(error, std::abs(s.angle - exact));
+    }
+    INFO("breakpoints " << breakpoints.front() << " ...: error " << error);
+    CHECK(error < 1e-10);  // as with the breakpoint alone: a stop moved by 16 rounding errors changes nothing
+  }
+}
+
 TEST_CASE("outputs: one sample gives the initial state, and no tip gains give a NaN tip angle") {
   const auto plant = identified_plant(false, false);
   ArmState<double> initial;
