@@ -7,7 +7,8 @@
 
 extern "C" {
 // From the linker script.
-extern std::uint32_t __stack_top, __data_load, __data_start, __data_end, __bss_start, __bss_end;
+extern std::uint32_t __stack_top;
+extern std::uint32_t __data_load[], __data_start[], __data_end[], __bss_start[], __bss_end[];
 extern void (*__init_array_start[])();
 extern void (*__init_array_end[])();
 
@@ -22,6 +23,10 @@ struct VectorTable {
   void* initial_stack;
   void (*handlers[15])();
 };
+
+std::uintptr_t words_between(const std::uint32_t* begin, const std::uint32_t* end) {
+  return (reinterpret_cast<std::uintptr_t>(end) - reinterpret_cast<std::uintptr_t>(begin)) / sizeof(std::uint32_t);
+}
 
 }  // namespace
 
@@ -38,10 +43,14 @@ extern "C" void Reset_Handler() {
   cpacr = cpacr | (0xFu << 20);
   asm volatile("dsb\n\tisb" ::: "memory");
   // volatile: the compiler must not turn these loops into calls to memcpy / memset (not linked in every image).
-  volatile std::uint32_t* destination = &__data_start;
-  for (const std::uint32_t* source = &__data_load; destination < &__data_end;) *destination++ = *source++;
-  for (volatile std::uint32_t* word = &__bss_start; word < &__bss_end;) *word++ = 0;
-  for (auto constructor = __init_array_start; constructor < __init_array_end; ++constructor) (*constructor)();
+  // The linker's symbols are distinct objects to C++: their distances are taken as addresses, not pointer arithmetic.
+  volatile std::uint32_t* data = __data_start;
+  for (std::uintptr_t k = 0, n = words_between(__data_start, __data_end); k < n; ++k) data[k] = __data_load[k];
+  volatile std::uint32_t* bss = __bss_start;
+  for (std::uintptr_t k = 0, n = words_between(__bss_start, __bss_end); k < n; ++k) bss[k] = 0;
+  const auto constructors = (reinterpret_cast<std::uintptr_t>(__init_array_end) -
+                             reinterpret_cast<std::uintptr_t>(__init_array_start)) / sizeof(__init_array_start[0]);
+  for (std::uintptr_t k = 0; k < constructors; ++k) __init_array_start[k]();
   _exit(main());
 }
 

@@ -3,7 +3,7 @@
 #   1. the whole test suite again under AddressSanitizer + UndefinedBehaviorSanitizer (clang, the `asan` preset,
 #      -Werror), leaving out test_planner_multiprecision (the slowest to compile; the release run has it);
 #   2. clang-tidy (.clang-tidy) on the project's own .cpp files in src/ and fuzz/;
-#   3. cppcheck (warning, performance, portability) on src/, tests/, bench/, fuzz/ and docs/;
+#   3. cppcheck (warning, performance, portability) on src/, tests/, bench/, fuzz/, python/src/, embedded/ and docs/;
 #   4. each libFuzzer target (the `fuzz` preset) for FLEXARM_FUZZ_SECONDS (default 20) on its corpus in fuzz/corpus/.
 # Each step prints its wall time; any finding fails the script.
 set -euo pipefail
@@ -37,7 +37,7 @@ tidy() {
 static_analysis() {  # all of the project's own code
   cppcheck --enable=warning,performance,portability --std=c++17 --inline-suppr --error-exitcode=1 --quiet -j 2 \
     --suppress=missingIncludeSystem -I include -I src/cli -I tests/support \
-    src tests bench fuzz docs/example_plan.cpp
+    src tests bench fuzz python/src embedded docs/example_plan.cpp
 }
 
 fuzz() {
