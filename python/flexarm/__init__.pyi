@@ -247,6 +247,41 @@ def minimum_time_plan(model: ModalModel, final_angle: float, torque_limit: float
 def minimum_peak_piecewise_constant(model: ModalModel, final_angle: float, duration: float, steps: int,
                                     initial_angle: float = 0.0) -> PiecewiseConstantTorque: ...
 
+class MethodResult:
+    key: str
+    label: str
+    duration: float
+    peak: float
+    rms: float
+    floor_ratio: float
+    residual: float
+    @property
+    def residual_at(self) -> NDArray[np.float64]: ...
+    @property
+    def curve(self) -> NDArray[np.float64]: ...
+    lp_solves: int
+    seconds: float
+
+class Comparison:
+    given_torque: bool
+    torque_limit: float
+    duration: float
+    reference_torque: float
+    travel: float
+    rigid_time: float
+    @property
+    def frequency_errors(self) -> NDArray[np.float64]: ...
+    @property
+    def curve_errors(self) -> NDArray[np.float64]: ...
+    methods: List[MethodResult]
+
+def compare_methods(model: ModalModel, final_angle: float, initial_angle: float = 0.0,
+                    torque_limit: Optional[float] = None, duration: Optional[float] = None,
+                    methods: Optional[Sequence[str]] = None, frequency_errors: Optional[ArrayLike] = None,
+                    curve_errors: Optional[ArrayLike] = None, family: Literal["smooth", "steps"] = "smooth",
+                    control_rate: float = 1000.0, intervals: int = 32, band: float = 0.15,
+                    tolerance: float = 0.05) -> Comparison: ...
+
 # features["identification"]
 class IdentificationError(RuntimeError): ...
 

@@ -31,6 +31,7 @@ void bind_model(py::module_& module);
 void bind_plan(py::module_& module);
 void bind_simulation(py::module_& module);
 void bind_optimization(py::module_& module);
+void bind_compare(py::module_& module);  // part of the optimisation (compare.cpp)
 void bind_identification(py::module_& module);
 void bind_parameters(py::module_& module);
 void bind_shaping(py::module_& module);

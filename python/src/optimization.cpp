@@ -280,6 +280,7 @@ void bind_optimization(py::module_& module) {
       "The lowest-peak torque constant on `steps` equal steps of [0, T] that brings the rigid body and every\n"
       "modelled mode (exact zero-order hold, with damping) from rest to rest: a lower bound for every smooth\n"
       "family as steps grows. Raises InvalidInput for a bad move or steps < 2 n_e + 2; LpError.");
+  bind_compare(module);
 }
 
 }  // namespace flexarm::python
