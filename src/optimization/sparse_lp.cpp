@@ -19,6 +19,7 @@ struct SparseLp::Impl {
   std::vector<int> indices;
   std::vector<double> values, lower, upper;
   std::vector<double> start;
+  std::vector<int> basic;
 };
 
 void set_status(int clp_status, LpSolution& solution) {
@@ -65,7 +66,10 @@ void SparseLp::add_row(const std::vector<int>& columns, const std::vector<double
   impl_->upper.push_back(clp_bound(upper));
 }
 
-void SparseLp::start_at_bounds(const std::vector<double>& start) { impl_->start = start; }
+void SparseLp::start_at_bounds(const std::vector<double>& start, std::vector<int> basic) {
+  impl_->start = start;
+  impl_->basic = std::move(basic);
+}
 
 int SparseLp::rows() const { return impl_->simplex.numberRows() + static_cast<int>(impl_->lower.size()); }
 int SparseLp::columns() const { return impl_->simplex.numberColumns(); }
@@ -108,6 +112,12 @@ LpSolution SparseLp::solve() {
         lp.simplex.setColumnStatus(j, ClpSimplex::isFree);
         solution[j] = 0;
       }
+    }
+    if (!lp.basic.empty()) {
+      for (const int j : lp.basic) lp.simplex.setColumnStatus(j, ClpSimplex::basic);
+      for (int i = 0; i < lp.simplex.numberRows(); ++i)
+        lp.simplex.setRowStatus(i, lp.simplex.rowUpper()[i] < COIN_DBL_MAX ? ClpSimplex::atUpperBound
+                                                                            : ClpSimplex::atLowerBound);
     }
   }
   // Without CLP's scaling: with it, the primal simplex stopped short of the optimum on the band's rows.

@@ -29,7 +29,9 @@ class SparseLp {
   void add_row(const std::vector<int>& columns, const std::vector<double>& values, double lower, double upper);
   /// A starting point for the first solve: column j nonbasic at its upper bound where start[j] > 0, at its lower
   /// bound where start[j] < 0 (a guess of the optimum's signs saves most of the simplex iterations).
-  void start_at_bounds(const std::vector<double>& start);
+  /// `basic`, when given: these columns basic and every row at a bound instead (a basis guessed from a nearby
+  /// optimum: its interior columns, its binding rows).
+  void start_at_bounds(const std::vector<double>& start, std::vector<int> basic = {});
   int rows() const;
   int columns() const;
   /// Whether row `row` held at one of its bounds in the last solve (its slack nonbasic): the rows that shaped the

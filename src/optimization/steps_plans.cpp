@@ -208,11 +208,13 @@ class PeriodSearch {
  private:
   Tried peak_at(int N) {
     const double T = N / rate_;
-    Tried tried{N, solve_steps(model_, N, T, travel_, limits_, &cuts_, &start_), kUnbounded};
+    // Normalised peak tau~ = tau T^2 / (J travel): above tau_max's, N is too few whatever the remaining cuts do.
+    const double scale = model_.total_inertia() * std::abs(travel_) / (T * T);
+    Tried tried{N, solve_steps(model_, N, T, travel_, limits_, &cuts_, &start_, tau_max_ / scale), kUnbounded};
     solves_ += tried.optimum.solves;
     if (tried.optimum.feasible) {
       start_ = tried.optimum.levels;  // the next LP starts from these signs
-      tried.peak = model_.total_inertia() * std::abs(travel_) / (T * T) * tried.optimum.bound;
+      tried.peak = scale * tried.optimum.bound;
     }
     return tried;
   }
@@ -261,7 +263,7 @@ MinimumTimeResult minimum_time_steps(const ModalModel<double>& model, const Rest
       start.insert(start.end(), static_cast<std::size_t>(*factor), level);
     search.seed(coarse.cuts(), std::move(start));
     const int high = bracket.steps * *factor;
-    best = search.fewest(high - *factor / 2, low, std::max(low, high - 2 * *factor), high);
+    best = search.fewest(high - *factor, low, std::max(low, high - 2 * *factor), high);
   } else {
     best = search.fewest(static_cast<int>(std::ceil(1.03 * rigid * rate)), low, low, std::nullopt);
   }

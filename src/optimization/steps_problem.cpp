@@ -107,7 +107,9 @@ class StepsLp {
   }
 
   LpSolution solve() { return lp_.solve(); }
-  void start_at(const std::vector<double>& signs) { lp_.start_at_bounds(signs); }
+  void start_at(const std::vector<double>& signs, std::vector<int> basic) {
+    lp_.start_at_bounds(signs, std::move(basic));
+  }
   int cuts() const { return cuts_; }
   /// Whether the cut added j-th held at its bound at the last optimum.
   bool cut_binding(int j) const { return lp_.binding(first_cut_ + j); }
@@ -192,7 +194,7 @@ std::complex<double> steps_spectrum(const std::vector<double>& levels, double la
 
 StepsOptimum solve_steps(const ModalModel<double>& model, int steps, double T, double travel,
                          const StepsLimits& limits, std::vector<BandCut>* kept_cuts,
-                         const std::vector<double>* guess) {
+                         const std::vector<double>* guess, double give_up_above) {
   StepsLp lp(model, steps, T, travel, limits);
   // The start: the guess's signs on this grid (x = t / T), or the rigid bang-bang's.
   std::vector<double> signs(static_cast<std::size_t>(steps));
@@ -205,12 +207,24 @@ StepsOptimum solve_steps(const ModalModel<double>& model, int steps, double T, d
       signs[static_cast<std::size_t>(k)] = x < 0.5 ? 1.0 : -1.0;
     }
   }
-  lp.start_at(signs);
   const int n = model.modes();
   std::vector<BandCut> own;
   std::vector<BandCut>& cuts = kept_cuts ? *kept_cuts : own;
   if (limits.robustness)
     for (const BandCut& cut : cuts) lp.add_cut(cut);
+  std::vector<int> basic;
+  if (guess && !guess->empty() && limits.robustness) {
+    // A basis from the guess: t and the levels farthest inside their bounds, one a row.
+    std::vector<int> order(static_cast<std::size_t>(steps));
+    for (int k = 0; k < steps; ++k) order[static_cast<std::size_t>(k)] = k;
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return std::abs(signs[static_cast<std::size_t>(a)]) < std::abs(signs[static_cast<std::size_t>(b)]);
+    });
+    const auto count = static_cast<std::size_t>(std::min(steps, lp.rows() - 1));
+    basic.assign(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(count));
+    basic.push_back(steps);
+  }
+  lp.start_at(signs, std::move(basic));
   // The cuts the next LP starts from (a search over T): only those that held at this optimum, the others were
   // passed on the way.
   auto keep_binding = [&] {
@@ -243,6 +257,8 @@ StepsOptimum solve_steps(const ModalModel<double>& model, int steps, double T, d
     optimum.levels.resize(static_cast<std::size_t>(steps));
     for (int k = 0; k < steps; ++k) optimum.levels[static_cast<std::size_t>(k)] = solution.x(k) / t;
     if (!limits.robustness || limits.robustness->band == 0) break;
+    // Each cut only raises the peak: past give_up_above now, past it at the end.
+    if (optimum.bound > give_up_above) break;
     std::vector<BandCut> found;
     for (int i = 0; i < n; ++i)
       add_band_excess(lp, optimum.levels, T, model.frequencies()(i), limits.robustness->band, i, found);

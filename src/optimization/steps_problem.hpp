@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "flexarm/modal_model.hpp"
+#include "flexarm/optimization/linear_program.hpp"
 #include "flexarm/optimization/minimum_peak.hpp"
 
 namespace flexarm::optimization::internal {
@@ -42,11 +43,13 @@ struct BandCut {
 };
 
 /// The minimum peak over torques constant on `steps` equal steps of [0, T] (cuts added until the band holds on a
-/// dense scan: Kelley's cutting planes), started from the signs of `guess` (levels on any number of equal steps; none: the rigid bang-bang).
+/// dense scan: Kelley's cutting planes), started from the signs of `guess` (levels on any number of equal steps;
+/// none: the rigid bang-bang). The refinement stops early once the peak exceeds `give_up_above` (a search that
+/// only asks whether the peak is within a limit: the answer is already no).
 /// @throws LpError when CLP fails.
 StepsOptimum solve_steps(const ModalModel<double>& model, int steps, double T, double travel,
                          const StepsLimits& limits, std::vector<BandCut>* cuts = nullptr,
-                         const std::vector<double>* guess = nullptr);
+                         const std::vector<double>* guess = nullptr, double give_up_above = kUnbounded);
 
 /// int_0^1 tau~(x) e^(-i lambda x) dx of normalised levels on equal steps, exactly (runs of equal levels summed at
 /// once).
