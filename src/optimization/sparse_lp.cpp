@@ -71,6 +71,8 @@ void SparseLp::start_at_bounds(const std::vector<double>& start, std::vector<int
   impl_->basic = std::move(basic);
 }
 
+void SparseLp::limit_iterations(int most) { impl_->simplex.setMaximumIterations(most); }
+
 int SparseLp::rows() const { return impl_->simplex.numberRows() + static_cast<int>(impl_->lower.size()); }
 int SparseLp::columns() const { return impl_->simplex.numberColumns(); }
 bool SparseLp::binding(int row) const { return impl_->simplex.getRowStatus(row) != ClpSimplex::basic; }

@@ -32,6 +32,8 @@ class SparseLp {
   /// `basic`, when given: these columns basic and every row at a bound instead (a basis guessed from a nearby
   /// optimum: its interior columns, its binding rows).
   void start_at_bounds(const std::vector<double>& start, std::vector<int> basic = {});
+  /// The most simplex iterations the next solve may take (CLP stops there, status "stopped on iterations").
+  void limit_iterations(int most);
   int rows() const;
   int columns() const;
   /// Whether row `row` held at one of its bounds in the last solve (its slack nonbasic): the rows that shaped the

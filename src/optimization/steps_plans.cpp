@@ -59,8 +59,9 @@ std::vector<FrequencyResidual> plan_residuals(const ModalModel<double>& model, c
 
 namespace {
 
-StepsLimits limits_of(const std::optional<double>& rate_limit, const std::optional<RobustnessBand>& robustness) {
-  return StepsLimits{rate_limit, robustness};
+/// @throws InvalidInput for an iteration limit below 1.
+void validate_iteration_limit(const std::optional<int>& limit) {
+  if (limit) detail::require(*limit >= 1, "iteration_limit", *limit, "a whole number >= 1");
 }
 
 /// The plan of a normalised optimum of a move of duration T, with its peak and residuals.
@@ -94,7 +95,11 @@ MinimumPeakResult minimum_peak_steps(const ModalModel<double>& model, const Rest
     still.levels.assign(static_cast<std::size_t>(N), 0.0);
     return steps_result(model, move, still, 1.0);
   }
-  const StepsOptimum optimum = solve_steps(model, N, T, travel, limits_of(options.rate_limit, options.robustness));
+  validate_iteration_limit(options.iteration_limit);
+  int iterations_left = options.iteration_limit.value_or(0);
+  const StepsLimits limits{options.rate_limit, options.robustness,
+                           options.iteration_limit ? &iterations_left : nullptr};
+  const StepsOptimum optimum = solve_steps(model, N, T, travel, limits);
   auto smallest = [&]() -> std::optional<double> {
     if (!options.torque_limit && !options.rate_limit && !options.robustness) return std::nullopt;
     MinimumTimeOptions search;
@@ -103,6 +108,7 @@ MinimumPeakResult minimum_peak_steps(const ModalModel<double>& model, const Rest
     search.robustness = options.robustness;
     search.torque_family = TorqueFamily::steps;
     search.control_rate = options.control_rate;
+    if (options.iteration_limit) search.iteration_limit = std::max(iterations_left, 1);
     try {
       return minimum_time_steps(model, RestToRestAngles::of(move), search).duration;
     } catch (const InfeasibleLimits&) {
@@ -144,9 +150,9 @@ class PeriodSearch {
   };
 
   PeriodSearch(const ModalModel<double>& model, const RestToRestAngles& move, const MinimumTimeOptions& options,
-               double rate)
+               double rate, int* iterations_left)
       : model_(model), travel_(move.travel()), rate_(rate), tau_max_(options.torque_limit),
-        limits_{options.rate_limit, options.robustness},
+        limits_{options.rate_limit, options.robustness, iterations_left},
         longest_(static_cast<int>(std::min(1e5, std::floor(options.longest * rate)))) {}
 
   /// Seeds the LPs with another search's band cuts and levels (a coarser rate's: the same spectrum).
@@ -245,14 +251,17 @@ MinimumTimeResult minimum_time_steps(const ModalModel<double>& model, const Rest
   const double rigid = rigid_bang_bang_time(model.total_inertia(), travel, tau_max);
   // No rest-to-rest move under tau_max is shorter than the rigid bang-bang: the bracket's infeasible end.
   const int low = std::max(2 * model.modes() + 1, static_cast<int>(std::floor(rigid * rate)));
-  PeriodSearch search(model, move, options, rate);
+  validate_iteration_limit(options.iteration_limit);
+  int iterations_left = options.iteration_limit.value_or(0);
+  int* const budget = options.iteration_limit ? &iterations_left : nullptr;
+  PeriodSearch search(model, move, options, rate, budget);
   int solves = 0;
   PeriodSearch::Tried best;
   const auto factor = options.robustness ? coarsening(model, rate, rigid) : std::nullopt;
   if (factor) {
     // The robust search at rate / factor first: its plan is one at this rate too (each level held factor
     // periods), so it bounds the answer from above, and its cuts and levels start this rate's LPs.
-    PeriodSearch coarse(model, move, options, rate / *factor);
+    PeriodSearch coarse(model, move, options, rate / *factor, budget);
     const int coarse_low = std::max(2 * model.modes() + 1, static_cast<int>(std::floor(rigid * rate / *factor)));
     const PeriodSearch::Tried bracket =
         coarse.fewest(static_cast<int>(std::ceil(1.03 * rigid * rate / *factor)), coarse_low, coarse_low,

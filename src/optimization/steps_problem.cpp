@@ -106,7 +106,12 @@ class StepsLp {
            (std::abs(model_.input_gains()(i)) * model_.total_inertia() * std::abs(travel_));
   }
 
-  LpSolution solve() { return lp_.solve(); }
+  LpSolution solve() {
+    if (limits_.iterations_left) lp_.limit_iterations(*limits_.iterations_left);
+    LpSolution solution = lp_.solve();
+    if (limits_.iterations_left) *limits_.iterations_left -= std::min(solution.iterations, *limits_.iterations_left);
+    return solution;
+  }
   void start_at(const std::vector<double>& signs, std::vector<int> basic) {
     lp_.start_at_bounds(signs, std::move(basic));
   }
@@ -243,7 +248,8 @@ StepsOptimum solve_steps(const ModalModel<double>& model, int steps, double T, d
     const bool only_zero = solution.status == LpStatus::infeasible;
     if (solution.status != LpStatus::optimal && !only_zero)
       throw LpError("steps LP (T = " + std::to_string(T) + " s, " + std::to_string(steps) + " steps, " +
-                    std::to_string(lp.rows()) + " rows): CLP " + solution.message);
+                    std::to_string(lp.rows()) + " rows): CLP " + solution.message +
+                    (limits.iterations_left && *limits.iterations_left == 0 ? " (iteration_limit spent)" : ""));
     const double t = only_zero ? 0 : solution.x(steps);
     if (!(t > 1e-9)) {
       optimum.feasible = false;

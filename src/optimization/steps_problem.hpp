@@ -22,6 +22,7 @@ namespace flexarm::optimization::internal {
 struct StepsLimits {
   std::optional<double> rate_limit;          ///< [N m / s]
   std::optional<RobustnessBand> robustness;  ///< tolerances resolved (absolute, per mode)
+  int* iterations_left = nullptr;            ///< simplex iterations still allowed, spent by each LP (none: no bound)
 };
 
 /// The normalised optimum at `steps` steps of a move of duration T.
@@ -46,7 +47,7 @@ struct BandCut {
 /// dense scan: Kelley's cutting planes), started from the signs of `guess` (levels on any number of equal steps;
 /// none: the rigid bang-bang). The refinement stops early once the peak exceeds `give_up_above` (a search that
 /// only asks whether the peak is within a limit: the answer is already no).
-/// @throws LpError when CLP fails.
+/// @throws LpError when CLP fails, or stops on limits.iterations_left (naming CLP's status).
 StepsOptimum solve_steps(const ModalModel<double>& model, int steps, double T, double travel,
                          const StepsLimits& limits, std::vector<BandCut>* cuts = nullptr,
                          const std::vector<double>* guess = nullptr, double give_up_above = kUnbounded);

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <flexarm/flexarm.hpp>
+#include <flexarm/optimization/linear_program.hpp>
 #include <flexarm/optimization/minimum_peak.hpp>
 #include <flexarm/residual_vibration.hpp>
 
@@ -145,6 +146,36 @@ TEST_CASE("steps family: rates and durations it cannot serve", "[optimization][s
   options.robustness->band = 0.6;
   CHECK_THROWS_WITH(minimum_peak_plan(paper_model(), {0, kFinal, 2.0}, options),
                     Contains("robustness.band = 0.6 is invalid: allowed a relative frequency error in (0, 0.5]"));
+}
+
+TEST_CASE("steps family, iteration limit: spent, the error names CLP's status; enough, the same plan",
+          "[optimization][steps][errors]") {
+  using Catch::Matchers::Contains;
+  const RestToRest<double> move{0, kFinal, 2.0};
+  MinimumPeakOptions options;
+  options.torque_family = TorqueFamily::steps;
+  const double unlimited = minimum_peak_plan(paper_model(), move, options).peak;
+  // One LP of 2000 columns from the bang-bang's signs takes tens of iterations: 5 cannot reach its optimum.
+  options.iteration_limit = 5;
+  CHECK_THROWS_AS(minimum_peak_plan(paper_model(), move, options), LpError);
+  CHECK_THROWS_WITH(minimum_peak_plan(paper_model(), move, options),
+                    Contains("CLP stopped on iterations or time") && Contains("iteration_limit spent"));
+  // A budget the solve does not reach leaves it as it was (the same simplex path).
+  options.iteration_limit = 1000000;
+  CHECK(minimum_peak_plan(paper_model(), move, options).peak == unlimited);
+  options.iteration_limit = 0;
+  CHECK_THROWS_WITH(minimum_peak_plan(paper_model(), move, options),
+                    Contains("iteration_limit = 0 is invalid: allowed a whole number >= 1"));
+  // Over a whole robust search (tens of LPs at 200 Hz): spent part-way, with the LP it stopped in.
+  MinimumTimeOptions search;
+  search.torque_family = TorqueFamily::steps;
+  search.control_rate = 200;
+  search.robustness = RobustnessBand{};
+  search.robustness->band = 0.15;
+  search.robustness->fraction = 0.05;
+  search.iteration_limit = 300;
+  CHECK_THROWS_WITH(minimum_time_plan(paper_model(), {0, kFinal}, search),
+                    Contains("steps LP (T = ") && Contains("CLP stopped on iterations or time"));
 }
 
 TEST_CASE("steps family, torque-rate limit: every step within R h of the last, and the move still ends at rest",

@@ -96,6 +96,9 @@ struct MinimumPeakOptions {
   std::optional<double> rate_limit;          ///< |d tau_d / dt| <= rate_limit [N m / s]
   std::optional<double> torque_limit;        ///< when given: throw InfeasibleLimits if the optimum exceeds it
   std::optional<RobustnessBand> robustness;  ///< specified-insensitivity constraints
+  /// steps family: the most simplex iterations its LPs may take together, a bound on the solve time (none: no
+  /// bound); spent, the search throws LpError naming CLP's status.
+  std::optional<int> iteration_limit;
 };
 
 struct MinimumPeakResult {
@@ -150,6 +153,7 @@ struct MinimumTimeOptions {
   ProfileFamily family;
   double relative_tolerance = 1e-3;   ///< on T
   double longest = 1e3;               ///< give up above this T [s]
+  std::optional<int> iteration_limit;  ///< steps family: as MinimumPeakOptions::iteration_limit, over the search
 };
 
 struct MinimumTimeResult {
