@@ -51,6 +51,7 @@ struct PlanOptions {
   std::optional<double> torque_limit;    ///< min-time's tau_max; min-peak: a limit its peak must meet [N m]
   std::optional<double> rate_limit;      ///< |d tau / dt| <= rate_limit [N m/s]
   std::optional<double> band, tolerance;  ///< robust: every mode's residual <= V x the envelope for errors in +-B
+  std::optional<int> iteration_limit;     ///< steps: the most simplex iterations the LPs may take together
   std::optional<std::string> export_name;    ///< --name: the exported plan's C++ identifier (--format cpp)
   std::optional<std::string> export_scalar;  ///< --scalar: float (default) or double (--format cpp)
 };

@@ -42,8 +42,11 @@ void check_optimal_flags(const PlanOptions& options) {
     if (options.tolerance) throw UsageError(applies_only("--tolerance"));
     if (options.rate_limit) throw UsageError(applies_only("--rate-limit"));
     if (options.torque_limit) throw UsageError(applies_only("--torque-limit"));
+    if (options.iteration_limit) throw UsageError(applies_only("--iteration-limit"));
     return;
   }
+  if (options.iteration_limit && options.family.value_or("steps") != "steps")
+    throw UsageError("--iteration-limit applies only to --family steps");
   const std::string profile = "--profile " + options.profile;
   if (options.degree != 0 || options.robust != 1 || options.from.any() || options.to.any())
     throw UsageError(profile + " plans rest-to-rest moves: --degree, --robust and --from-*/--to-* do not apply"
@@ -95,6 +98,7 @@ Plan<double> make_optimal_plan(const ModalModel<double>& model, const PlanOption
         search.rate_limit = options.rate_limit;
         search.torque_limit = options.torque_limit;
         search.robustness = robustness;
+        search.iteration_limit = options.iteration_limit;
         opt::MinimumPeakResult found = opt::minimum_peak_plan(model, angles.with_duration(options.time), search);
         report.lp_solves = found.lp_solves;
         return found;
@@ -105,6 +109,7 @@ Plan<double> make_optimal_plan(const ModalModel<double>& model, const PlanOption
       search.control_rate = options.rate;
       search.rate_limit = options.rate_limit;
       search.robustness = robustness;
+      search.iteration_limit = options.iteration_limit;
       opt::MinimumTimeResult found = opt::minimum_time_plan(model, angles, search);
       report.rigid_time = found.rigid_time;
       report.lp_solves = found.lp_solves;
@@ -121,7 +126,13 @@ Plan<double> make_optimal_plan(const ModalModel<double>& model, const PlanOption
   } catch (const opt::InfeasibleLimits& error) {
     throw Failure(std::string("no move meets the limits: ") + error.what());
   } catch (const opt::LpError& error) {
-    throw Failure(std::string("the linear program failed: ") + error.what());
+    // The API's field by its flag: the limit the user gave.
+    std::string message = error.what();
+    const std::string field = "iteration_limit spent";
+    const auto at = message.find(field);
+    if (at != std::string::npos && options.iteration_limit)
+      message.replace(at, field.size(), "--iteration-limit " + std::to_string(*options.iteration_limit) + " spent");
+    throw Failure("the linear program failed: " + message);
   }
 #else
   (void)model;

@@ -110,6 +110,9 @@ void add_profile_options(CLI::App& app, cli::PlanOptions& plan) {
   app.add_option("--tolerance", plan.tolerance,
                  "robust: residual <= V x the unshaped rigid bang-bang's envelope over the band, V in (0, 1)")
       ->group(group)->type_name("V");
+  app.add_option("--iteration-limit", plan.iteration_limit,
+                 "steps family: the most simplex iterations the LPs may take, a bound on the solve time (spent: exit 1)")
+      ->check(CLI::Range(1, 1000000000))->group(group)->type_name("N");
 }
 
 void add_export_options(CLI::App& app, cli::PlanOptions& plan) {

@@ -371,6 +371,10 @@ TEST_CASE("the optimal profiles (docs/optimal_profiles.md): flags out of place o
       {{"plan", "--profile", "min-peak", "--band", "0.1", "--tolerance", "-0.1"}, 2, {"--tolerance = -0.1"}},
       {{"plan", "--profile", "min-peak", "--band", "0.1"}, 2, {"--band needs --tolerance"}},
       {{"plan", "--profile", "min-peak", "--tolerance", "0.05"}, 2, {"--tolerance needs --band"}},
+      {{"plan", "--iteration-limit", "100"}, 2, {"--iteration-limit applies only to --profile min-peak or min-time"}},
+      {{"plan", "--profile", "min-peak", "--family", "smooth", "--iteration-limit", "100"}, 2,
+       {"--iteration-limit applies only to --family steps"}},
+      {{"plan", "--profile", "min-peak", "--iteration-limit", "0"}, 2, {"--iteration-limit", "0"}},
       {{"plan", "--profile", "min-peak", "--degree", "19"}, 2, {"rest-to-rest", "--degree"}},
       {{"plan", "--profile", "min-peak", "--to-rate", "1"}, 2, {"rest-to-rest", "--from-*/--to-*"}},
       {{"plan", "--profile", "min-time", "--torque-limit", "1", "--to", "0"}, 2, {"final_angle = 0", "(from --to)"}},
@@ -380,6 +384,10 @@ TEST_CASE("the optimal profiles (docs/optimal_profiles.md): flags out of place o
       {{"simulate", "--profile", "min-time", "--torque-limit", "1", "--rate", "80"}, 2, {"control_rate = 80"}},
       {{"plan", "--profile", "min-peak", "--time", "2.0005"}, 2,
        {"whole number of control periods at 1000 Hz", "nearest 2 s or 2.001 s", "(from --time)"}},
+      // An LP stopped by the iteration limit: CLP's status by name (the one LP of 2000 steps needs tens).
+      {{"plan", "--profile", "min-peak", "--iteration-limit", "5"}, 1,
+       {"the linear program failed", "steps LP (T = 2", "2000 steps", "CLP stopped on iterations or time",
+        "(--iteration-limit 5 spent)"}},
       // Limits no move meets: the lowest peak (a feasible tau_max) and the smallest feasible T.
       {{"plan", "--profile", "min-peak", "--torque-limit", "0.5"}, 1,
        {"no move meets the limits", "torque_limit = 0.5", "lowest peak is 0.6291", "smallest feasible duration is 2.248 s"}},
