@@ -2,10 +2,16 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <complex>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
 #include <flexarm/bang_coast_bang.hpp>
 #include <flexarm/flexarm.hpp>
 #include <flexarm/input_shaping.hpp>
 #include <flexarm/optimization/compare.hpp>
+#include <flexarm/optimization/linear_program.hpp>
 #include <flexarm/optimization/minimum_peak.hpp>
 
 using namespace flexarm;
@@ -74,49 +80,6 @@ static void robust_minimum_time_search(benchmark::State& state) {
 }
 BENCHMARK(robust_minimum_time_search)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(1);
 
-// The steps family (1 kHz: 2000 steps at T = 2 s), its feasibility-form LP beside the dense formulation of the same
-// LP (minimum_peak_piecewise_constant: 2 inequality rows a step).
-static void steps_minimum_peak(benchmark::State& state) {
-  optimization::MinimumPeakOptions options;
-  options.torque_family = optimization::TorqueFamily::steps;
-  options.control_rate = 1000;
-  for (auto _ : state) benchmark::DoNotOptimize(optimization::minimum_peak_plan(model(3), kMove, options));
-}
-BENCHMARK(steps_minimum_peak)->Unit(benchmark::kMillisecond);
-
-static void dense_piecewise_constant_lp_2000(benchmark::State& state) {
-  for (auto _ : state)
-    benchmark::DoNotOptimize(optimization::minimum_peak_piecewise_constant(model(3), kMove, 2000));
-}
-BENCHMARK(dense_piecewise_constant_lp_2000)->Unit(benchmark::kMillisecond)->Iterations(1);
-
-static void steps_minimum_time(benchmark::State& state) {
-  optimization::MinimumTimeOptions options;
-  options.torque_limit = 1;
-  options.torque_family = optimization::TorqueFamily::steps;
-  options.control_rate = 1000;
-  for (auto _ : state) benchmark::DoNotOptimize(optimization::minimum_time_plan(model(3), kAngles, options));
-}
-BENCHMARK(steps_minimum_time)->Unit(benchmark::kMillisecond)->Iterations(3);
-
-static void steps_robust_minimum_time(benchmark::State& state) {
-  // +-15 %, V = 5 % of the unshaped bang-bang's envelope, at the rate given [Hz].
-  optimization::MinimumTimeOptions options;
-  options.torque_limit = 1;
-  options.torque_family = optimization::TorqueFamily::steps;
-  options.control_rate = static_cast<double>(state.range(0));
-  optimization::RobustnessBand band;
-  band.band = 0.15;
-  band.fraction = 0.05;
-  options.robustness = band;
-  for (auto _ : state) {
-    const auto result = optimization::minimum_time_plan(model(3), kAngles, options);
-    state.counters["T_s"] = result.duration;
-    state.counters["LPs"] = result.lp_solves;
-  }
-}
-BENCHMARK(steps_robust_minimum_time)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1);
-
 static void compare_methods_all(benchmark::State& state) {
   optimization::CompareOptions options;
   options.torque_limit = 1.0;
@@ -133,3 +96,229 @@ static void compare_methods_fast(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(optimization::compare_methods(model(3), kAngles, options));
 }
 BENCHMARK(compare_methods_fast)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// Side by side, one run: each problem solved by the smooth-family LPs `compare` used before the steps family
+// ("before"), by the steps family's feasibility-form LP ("now"), and by a dense formulation of the same LP ("dense":
+// |tau_k| <= p as 2 inequality rows a step, minimise p; the band as rows on its whole grid up front instead of cuts).
+namespace {
+using Complex = std::complex<double>;
+constexpr double kTorqueLimit = 1;  // [N m]
+constexpr double kBand = 0.15, kTolerance = 0.05;
+
+/// The smooth family's options as `compare` sets them (its family, and its band for the robust methods).
+optimization::MinimumTimeOptions before_options(bool robust) {
+  const optimization::CompareOptions compare;
+  optimization::MinimumTimeOptions options;
+  options.torque_limit = kTorqueLimit;
+  options.family = compare.family;
+  if (robust) {
+    optimization::RobustnessBand band;
+    band.band = kBand;
+    band.samples = compare.band_samples;
+    band.tolerance = optimization::unshaped_bang_bang_tolerance(model(3), kTorqueLimit, kTolerance);
+    options.robustness = band;
+  }
+  return options;
+}
+
+optimization::MinimumTimeOptions now_options(double rate, bool robust) {
+  optimization::MinimumTimeOptions options;
+  options.torque_limit = kTorqueLimit;
+  options.torque_family = optimization::TorqueFamily::steps;
+  options.control_rate = rate;
+  if (robust) {
+    optimization::RobustnessBand band;
+    band.band = kBand;
+    band.fraction = kTolerance;
+    options.robustness = band;
+  }
+  return options;
+}
+
+/// The dense robust LP: the minimum peak over `steps` equal steps of [0, T] (normalised: tau = J travel / T^2 u,
+/// x = t / T; |u_k| <= p as 2 rows a step, minimise p), with the band as 8 rows per grid frequency (|S| <= beta by its components along 8 directions:
+/// an octagon around the disc, so a relaxation of the exact bound) on the steps family's scan spacing (0.2 rad of
+/// phase over the move). Returns the peak [N m], +inf when infeasible.
+double robust_dense_peak(int steps, double T) {
+  const auto& arm = model(3);
+  const int n = arm.modes(), S = steps;
+  const double travel = kAngles.final_angle - kAngles.initial_angle, h = 1.0 / S;
+  std::vector<std::pair<int, double>> grid;  // (mode, omega)
+  for (int i = 0; i < n; ++i) {
+    const double low = arm.frequencies()(i) * (1 - kBand), high = arm.frequencies()(i) * (1 + kBand);
+    const int points = std::max(16, static_cast<int>(std::ceil((high - low) * T / 0.2)));
+    for (int j = 0; j <= points; ++j) grid.emplace_back(i, low + (high - low) * j / points);
+  }
+  constexpr int kDirections = 8;
+  const int equalities = 2 + 2 * n, band_rows = kDirections * static_cast<int>(grid.size());
+  optimization::LinearProgram lp;
+  lp.objective = Eigen::VectorXd::Zero(S + 1);
+  lp.objective(S) = 1;
+  lp.lower = Eigen::VectorXd::Constant(S + 1, -optimization::kUnbounded);
+  lp.upper = Eigen::VectorXd::Constant(S + 1, optimization::kUnbounded);
+  lp.lower(S) = 0;
+  lp.rows = Eigen::MatrixXd::Zero(equalities + 2 * S + band_rows, S + 1);
+  lp.row_lower = Eigen::VectorXd::Zero(lp.rows.rows());
+  lp.row_upper = Eigen::VectorXd::Zero(lp.rows.rows());
+  for (int j = 0; j < S; ++j) {
+    const double a = j * h, b = (j + 1) * h;
+    lp.rows(0, j) = h;                                            // final rate 0
+    lp.rows(1, j) = ((1 - a) * (1 - a) - (1 - b) * (1 - b)) / 2;  // final angle: int (1 - x) u = 1
+    for (int i = 0; i < n; ++i) {  // each mode at rest: int e^(-mu x) u dx = 0 (exact zero-order hold)
+      const double lambda = arm.frequencies()(i) * T, zeta = arm.damping()(i);
+      const Complex mu(-zeta * lambda, lambda * std::sqrt(1 - zeta * zeta));
+      const Complex piece = (std::exp(-mu * a) - std::exp(-mu * b)) / mu;
+      lp.rows(2 + 2 * i, j) = piece.real();
+      lp.rows(3 + 2 * i, j) = piece.imag();
+    }
+    lp.rows(equalities + 2 * j, j) = 1;  // u_j - p <= 0
+    lp.rows(equalities + 2 * j, S) = -1;
+    lp.row_lower(equalities + 2 * j) = -optimization::kUnbounded;
+    lp.rows(equalities + 2 * j + 1, j) = 1;  // u_j + p >= 0
+    lp.rows(equalities + 2 * j + 1, S) = 1;
+    lp.row_upper(equalities + 2 * j + 1) = optimization::kUnbounded;
+  }
+  lp.row_lower(1) = lp.row_upper(1) = 1;
+  const auto tolerance = optimization::unshaped_bang_bang_tolerance(arm, kTorqueLimit, kTolerance);
+  for (std::size_t g = 0; g < grid.size(); ++g) {
+    const auto [i, omega] = grid[g];
+    // Mode i's residual |g_i| |S(omega)| / omega <= tolerance_i, S = J travel / T int u e^(-i omega T x) dx.
+    const double lambda = omega * T;
+    const double beta = tolerance[static_cast<std::size_t>(i)] * T * omega /
+                        (std::abs(arm.input_gains()(i)) * arm.total_inertia() * std::abs(travel));
+    for (int d = 0; d < kDirections; ++d) {
+      const int row = equalities + 2 * S + kDirections * static_cast<int>(g) + d;
+      const Complex direction = std::polar(1.0, -2 * M_PI * d / kDirections);
+      for (int j = 0; j < S; ++j) {
+        const Complex piece = (std::polar(1.0, -lambda * j * h) - std::polar(1.0, -lambda * (j + 1) * h)) /
+                              Complex(0, lambda);
+        lp.rows(row, j) = (direction * piece).real();
+      }
+      lp.row_lower(row) = -optimization::kUnbounded;
+      lp.row_upper(row) = beta;
+    }
+  }
+  const optimization::LpSolution solution = optimization::solve(lp);
+  if (solution.status == optimization::LpStatus::infeasible) return optimization::kUnbounded;
+  if (solution.status != optimization::LpStatus::optimal) throw optimization::LpError("dense LP: " + solution.message);
+  return arm.total_inertia() * std::abs(travel) / (T * T) * solution.x(S);
+}
+
+/// The fewest periods at `rate` whose minimum peak on the dense LP (minimum_peak_piecewise_constant) is within
+/// tau_max, searched as the steps family brackets it: from 1.03 x the rigid bang-bang time, grown by the peak ~
+/// 1/T^2 scaling (at most 20 % a step), then bisection. CLP fails on some counts of the dense LP ("primal
+/// infeasible" for a feasible LP, e.g. 1608 steps at 1 kHz): those are counted in `failed` and the next count is
+/// tried instead.
+int dense_fewest_periods(double rate, int& lps, int& failed) {
+  const double travel = kAngles.final_angle - kAngles.initial_angle;
+  auto peak_at = [&](int steps) {
+    ++lps;
+    try {
+      return optimization::minimum_peak_piecewise_constant(model(3), kAngles.with_duration(steps / rate), steps).peak;
+    } catch (const optimization::LpError&) {
+      ++failed;
+      return std::nan("");
+    }
+  };
+  const double rigid = rigid_bang_bang_time(model(3).total_inertia(), travel, kTorqueLimit);
+  int low = static_cast<int>(std::floor(rigid * rate)), high = 0;
+  int N = static_cast<int>(std::ceil(1.03 * rigid * rate));
+  while (high == 0) {
+    double peak = peak_at(N);
+    while (std::isnan(peak)) peak = peak_at(++N);
+    if (peak <= kTorqueLimit) {
+      high = N;
+    } else {
+      low = N;
+      N = static_cast<int>(std::ceil(N * std::min(std::sqrt(peak / kTorqueLimit), 1.2)));
+    }
+  }
+  while (high - low > 1) {
+    int probe = low + (high - low) / 2;
+    double peak = peak_at(probe);
+    while (std::isnan(peak) && probe + 1 < high) peak = peak_at(++probe);
+    if (std::isnan(peak)) break;  // every count left in the bracket failed: high is the answer known
+    (peak <= kTorqueLimit ? high : low) = probe;
+  }
+  return high;
+}
+
+/// One problem's implementations.
+enum class Problem { min_peak_2000, min_time_1khz, robust_1khz, robust_200hz };
+enum class Implementation { before, now, dense };
+
+void side_by_side(benchmark::State& state, Problem problem, Implementation implementation) {
+  const bool robust = problem == Problem::robust_1khz || problem == Problem::robust_200hz;
+  const double rate = problem == Problem::robust_200hz ? 200 : 1000;
+  for (auto _ : state) {
+    double T = 0, peak = 0;
+    int lps = 0, failed = 0;
+    if (problem == Problem::min_peak_2000) {
+      if (implementation == Implementation::dense) {
+        peak = optimization::minimum_peak_piecewise_constant(model(3), kMove, 2000).peak;
+        lps = 1;
+      } else {
+        optimization::MinimumPeakOptions options;
+        if (implementation == Implementation::before) {
+          options.family = optimization::CompareOptions{}.family;
+        } else {
+          options.torque_family = optimization::TorqueFamily::steps;
+          options.control_rate = 1000;
+        }
+        const auto result = optimization::minimum_peak_plan(model(3), kMove, options);
+        peak = result.peak;
+        lps = result.lp_solves;
+      }
+      T = kMove.duration;
+    } else if (implementation == Implementation::dense && robust) {
+      // One LP at the steps family's answer (346 periods, 1.730 s): the search would need about six.
+      constexpr int kAnswer = 346;
+      T = kAnswer / rate;
+      peak = robust_dense_peak(kAnswer, T);
+      lps = 1;
+    } else if (implementation == Implementation::dense) {
+      const int N = dense_fewest_periods(rate, lps, failed);
+      T = N / rate;
+      peak = optimization::minimum_peak_piecewise_constant(model(3), kAngles.with_duration(T), N).peak;
+      state.counters["failed_LPs"] = failed;
+    } else {
+      const auto options =
+          implementation == Implementation::before ? before_options(robust) : now_options(rate, robust);
+      const auto result = optimization::minimum_time_plan(model(3), kAngles, options);
+      T = result.duration;
+      peak = result.best.peak;
+      lps = result.lp_solves;
+    }
+    state.counters["T_s"] = T;
+    state.counters["peak_Nm"] = peak;
+    state.counters["LPs"] = lps;
+  }
+}
+
+// Registered in this order, so that each problem's rows print together. The smooth family has no control rate:
+// its robust search is timed once (beside 1 kHz). The dense robust LP only at 200 Hz (about 5600 rows x 347
+// columns, tens of seconds; at 1 kHz 8400 x 1728).
+[[maybe_unused]] const bool kSideBySide = [] {
+  using I = Implementation;
+  const std::tuple<const char*, Problem, std::vector<I>> problems[] = {
+      {"min_peak_steps_2000", Problem::min_peak_2000, {I::before, I::now, I::dense}},
+      {"min_time_steps_1kHz", Problem::min_time_1khz, {I::before, I::now, I::dense}},
+      {"robust_min_time_1kHz", Problem::robust_1khz, {I::before, I::now}},
+      {"robust_min_time_200Hz", Problem::robust_200hz, {I::now, I::dense}}};
+  for (const auto& [problem_name, problem, implementations] : problems)
+    for (const I implementation : implementations) {
+      const char* implementation_name = implementation == I::before ? "before_smooth"
+                                        : implementation == I::now  ? "now_steps"
+                                                                    : (problem == Problem::robust_200hz ? "dense_one_lp" : "dense");
+      auto* registered = benchmark::RegisterBenchmark(
+          (std::string("side_by_side/") + problem_name + "/" + implementation_name).c_str(),
+          [problem = problem, implementation](benchmark::State& state) {
+            side_by_side(state, problem, implementation);
+          });
+      registered->Unit(benchmark::kMillisecond);
+      if (implementation != I::now) registered->Iterations(1);  // the slow ones once
+    }
+  return true;
+}();
+}  // namespace
+
