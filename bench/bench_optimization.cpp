@@ -206,26 +206,18 @@ double robust_dense_peak(int steps, double T) {
 
 /// The fewest periods at `rate` whose minimum peak on the dense LP (minimum_peak_piecewise_constant) is within
 /// tau_max, searched as the steps family brackets it: from 1.03 x the rigid bang-bang time, grown by the peak ~
-/// 1/T^2 scaling (at most 20 % a step), then bisection. CLP fails on some counts of the dense LP ("primal
-/// infeasible" for a feasible LP, e.g. 1608 steps at 1 kHz): those are counted in `failed` and the next count is
-/// tried instead.
-int dense_fewest_periods(double rate, int& lps, int& failed) {
+/// 1/T^2 scaling (at most 20 % a step), then bisection.
+int dense_fewest_periods(double rate, int& lps) {
   const double travel = kAngles.final_angle - kAngles.initial_angle;
   auto peak_at = [&](int steps) {
     ++lps;
-    try {
-      return optimization::minimum_peak_piecewise_constant(model(3), kAngles.with_duration(steps / rate), steps).peak;
-    } catch (const optimization::LpError&) {
-      ++failed;
-      return std::nan("");
-    }
+    return optimization::minimum_peak_piecewise_constant(model(3), kAngles.with_duration(steps / rate), steps).peak;
   };
   const double rigid = rigid_bang_bang_time(model(3).total_inertia(), travel, kTorqueLimit);
   int low = static_cast<int>(std::floor(rigid * rate)), high = 0;
   int N = static_cast<int>(std::ceil(1.03 * rigid * rate));
   while (high == 0) {
-    double peak = peak_at(N);
-    while (std::isnan(peak)) peak = peak_at(++N);
+    const double peak = peak_at(N);
     if (peak <= kTorqueLimit) {
       high = N;
     } else {
@@ -234,11 +226,8 @@ int dense_fewest_periods(double rate, int& lps, int& failed) {
     }
   }
   while (high - low > 1) {
-    int probe = low + (high - low) / 2;
-    double peak = peak_at(probe);
-    while (std::isnan(peak) && probe + 1 < high) peak = peak_at(++probe);
-    if (std::isnan(peak)) break;  // every count left in the bracket failed: high is the answer known
-    (peak <= kTorqueLimit ? high : low) = probe;
+    const int probe = low + (high - low) / 2;
+    (peak_at(probe) <= kTorqueLimit ? high : low) = probe;
   }
   return high;
 }
@@ -252,7 +241,7 @@ void side_by_side(benchmark::State& state, Problem problem, Implementation imple
   const double rate = problem == Problem::robust_200hz ? 200 : 1000;
   for (auto _ : state) {
     double T = 0, peak = 0;
-    int lps = 0, failed = 0;
+    int lps = 0;
     if (problem == Problem::min_peak_2000) {
       if (implementation == Implementation::dense) {
         peak = optimization::minimum_peak_piecewise_constant(model(3), kMove, 2000).peak;
@@ -277,10 +266,9 @@ void side_by_side(benchmark::State& state, Problem problem, Implementation imple
       peak = robust_dense_peak(kAnswer, T);
       lps = 1;
     } else if (implementation == Implementation::dense) {
-      const int N = dense_fewest_periods(rate, lps, failed);
+      const int N = dense_fewest_periods(rate, lps);
       T = N / rate;
       peak = optimization::minimum_peak_piecewise_constant(model(3), kAngles.with_duration(T), N).peak;
-      state.counters["failed_LPs"] = failed;
     } else {
       const auto options =
           implementation == Implementation::before ? before_options(robust) : now_options(rate, robust);

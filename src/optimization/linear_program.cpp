@@ -47,6 +47,9 @@ LpSolution solve(const LinearProgram& program) {
   simplex.setPrimalTolerance(1e-10);
   simplex.setDualTolerance(1e-10);
   simplex.dual();
+  // The dual simplex can end "primal infeasible" on a feasible, degenerate LP (the dense piecewise-constant LP at
+  // some step counts); the primal simplex from where it stopped settles it either way.
+  if (simplex.status() == 1) simplex.primal(1);
   LpSolution solution;
   solution.iterations = simplex.numberIterations();
   internal::set_status(simplex.status(), solution);

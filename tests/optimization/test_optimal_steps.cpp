@@ -61,6 +61,21 @@ TEST_CASE("steps family, minimum peak: the dense piecewise-constant LP's optimum
   CHECK(best.residuals[3].error == 0.05);
 }
 
+TEST_CASE("the dense LP solves where CLP's dual simplex alone called it infeasible", "[optimization][steps]") {
+  // 1605, 1608 and 1614 steps of 1 ms: the dense LP is always feasible, yet the dual simplex alone ended "primal
+  // infeasible" on these (CLP 1.17). Both formulations must give the same optimum, to the LPs' 1e-10 tolerances
+  // (measured 1.4e-11; allowed 1e-9).
+  for (const int steps : {1605, 1608, 1614}) {
+    const RestToRest<double> move{0, kFinal, steps / 1000.0};
+    MinimumPeakOptions options;
+    options.torque_family = TorqueFamily::steps;
+    options.control_rate = 1000;
+    const double dense = minimum_peak_piecewise_constant(paper_model(), move, steps).peak;
+    INFO(steps << " steps: dense " << dense);
+    CHECK(minimum_peak_plan(paper_model(), move, options).peak == Approx(dense).epsilon(1e-9));
+  }
+}
+
 TEST_CASE("steps family, minimum time under 1 N m: one control period shorter is infeasible",
           "[optimization][steps]") {
   MinimumTimeOptions options;
