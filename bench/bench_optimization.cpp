@@ -133,3 +133,39 @@ static void compare_methods_fast(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(optimization::compare_methods(model(3), kAngles, options));
 }
 BENCHMARK(compare_methods_fast)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// The smooth family, T = 2 s and tau_max = 1 N m: the refined LP (the default: knots at the steps optimum's
+// switches, Bernstein bounds, 96 intervals) beside the grid LP it replaced (64 uniform intervals, dense grid rows);
+// the dense piecewise-constant LP at 2000 steps is dense_piecewise_constant_lp_2000 above.
+static optimization::ProfileFamily smooth_family(bool refined) {
+  optimization::ProfileFamily family;
+  if (!refined) {
+    family.method = optimization::SmoothMethod::grid;
+    family.intervals = 64;
+  }
+  return family;
+}
+
+static void smooth_minimum_peak(benchmark::State& state) {
+  optimization::MinimumPeakOptions options;
+  options.family = smooth_family(state.range(0) == 1);
+  for (auto _ : state) {
+    const auto result = optimization::minimum_peak_plan(model(3), kMove, options);
+    state.counters["peak_Nm"] = result.peak;
+    state.counters["LPs"] = result.lp_solves;
+  }
+}
+BENCHMARK(smooth_minimum_peak)->ArgName("refined")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+static void smooth_minimum_time(benchmark::State& state) {
+  optimization::MinimumTimeOptions options;
+  options.torque_limit = 1;
+  options.family = smooth_family(state.range(0) == 1);
+  if (state.range(0) == 0) options.family.intervals = 32;  // the grid LP's documented minimum time
+  for (auto _ : state) {
+    const auto result = optimization::minimum_time_plan(model(3), kAngles, options);
+    state.counters["T_s"] = result.duration;
+    state.counters["LPs"] = result.lp_solves;
+  }
+}
+BENCHMARK(smooth_minimum_time)->ArgName("refined")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -11,8 +11,13 @@ namespace {
 
 using namespace flexarm::optimization;
 
-ProfileFamily make_family(int intervals, int degree, int grid, int refinements, double grading) {
+ProfileFamily make_family(int intervals, int degree, int grid, int refinements, double grading,
+                          const std::string& method, double finest) {
   ProfileFamily family;
+  if (method != "grid" && method != "refined")
+    throw InvalidInput("method", "method = '" + method + "' is invalid: allowed 'grid' or 'refined'");
+  family.method = method == "grid" ? SmoothMethod::grid : SmoothMethod::refined;
+  family.finest = finest;
   family.intervals = intervals;
   family.degree = degree;
   family.grid = grid;
@@ -129,10 +134,14 @@ void bind_optimization(py::module_& module) {
 
   py::class_<ProfileFamily>(module, "ProfileFamily", "The B-spline family of the optimal profiles, and the LP grid.")
       .def(py::init(&make_family), py::arg("intervals") = 64, py::arg("degree") = 0, py::arg("grid") = 12,
-           py::arg("refinements") = 6, py::arg("grading") = 0.0,
-           "ProfileFamily(intervals=64, degree=0, grid=12, refinements=6, grading=0.0)\n\n"
+           py::arg("refinements") = 6, py::arg("grading") = 0.0, py::arg("method") = "grid",
+           py::arg("finest") = 4e-3,
+           "ProfileFamily(intervals=64, degree=0, grid=12, refinements=6, grading=0.0, method='grid', finest=4e-3)\n\n"
            "Knot intervals, spline degree (0: 2 n_e + 4), torque constraint points per interval, rounds of\n"
-           "refinement at the peaks the grid missed, and knot grading a in [0, 1).")
+           "refinement at the peaks the grid missed, and knot grading a in [0, 1): the grid LP. method='refined':\n"
+           "the LP with knots crowded at the steps optimum's switches (intervals: the uniform ones beside them,\n"
+           "finest: the shortest knot interval, of T; degree 0: 2 n_e + 8) and Bernstein bounds, what\n"
+           "family='smooth' takes (with 96 intervals).")
       .def_readonly("intervals", &ProfileFamily::intervals, "Knot intervals.")
       .def_readonly("degree", &ProfileFamily::degree, "Spline degree (0: 2 n_e + 4).")
       .def_readonly("grid", &ProfileFamily::grid, "Torque constraint points per interval.")

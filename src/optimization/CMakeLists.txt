@@ -6,7 +6,7 @@ pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 
 add_library(flexarm_optimization STATIC
   linear_program.cpp validation.cpp spline_problem.cpp minimum_peak.cpp minimum_time.cpp piecewise_constant.cpp
-  compare.cpp sparse_lp.cpp steps_problem.cpp steps_plans.cpp)
+  compare.cpp sparse_lp.cpp steps_problem.cpp steps_plans.cpp refined_spline.cpp)
 add_library(flexarm::optimization ALIAS flexarm_optimization)
 set_target_properties(flexarm_optimization PROPERTIES EXPORT_NAME optimization POSITION_INDEPENDENT_CODE ON)
 target_compile_features(flexarm_optimization PUBLIC cxx_std_17)

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "flexarm/optimization/linear_program.hpp"
+#include "refined_spline.hpp"
 #include "spline_problem.hpp"
 #include "steps_plans.hpp"
 #include "validation.hpp"
@@ -243,6 +244,7 @@ Plan<double> plan_from(const ModalModel<double>& model, const RestToRest<double>
 NormalisedOptimum solve_normalised(const ModalModel<double>& model, double T, double travel,
                                    const MinimumPeakOptions& options) {
   const FamilySize size = resolve_family(options.family, model.modes());
+  if (options.family.method == SmoothMethod::refined) return solve_refined(model, T, travel, options);
   const SplineProblem problem(model, T, size.degree, options.family);
   const int F = problem.free();
   std::optional<BandConstraints> band;
@@ -268,6 +270,7 @@ NormalisedOptimum solve_normalised(const ModalModel<double>& model, double T, do
     optimum.feasible = true;
     optimum.controls = problem.controls_from(solution.x.head(F));
     optimum.bound = solution.x(F);
+    optimum.peak = optimum.bound;
     if (round == options.family.refinements) break;
     int added = refine_grid(problem, optimum, size.grid, rows);
     if (band) added += band->refine(optimum.controls, rows);
@@ -281,7 +284,14 @@ MinimumPeakResult result_from(const ModalModel<double>& model, const RestToRest<
   const FamilySize size = resolve_family(family, model.modes());
   const double travel = move.final_angle - move.initial_angle;
   const double scale = model.total_inertia() * std::abs(travel) / (move.duration * move.duration);  // tau / tau~
-  Plan<double> plan = plan_from(model, move, optimum.controls, size.degree, family);
+  Plan<double> plan =
+      optimum.acceleration
+          ? Plan<double>(model, move.duration,
+                         acceleration_profile(BSplineBasis<double>(size.degree - 2, optimum.breakpoints),
+                                              optimum.controls, move.initial_angle, travel),
+                         1, ArmState<double>::rest(move.initial_angle, model.modes()),
+                         ArmState<double>::rest(move.final_angle, model.modes()))
+          : plan_from(model, move, optimum.controls, size.degree, family);
   MinimumPeakResult result{plan, plan.peak_torque(), scale * optimum.bound, 4 * scale, optimum.solves,
                            optimum.grid_points, 0.0, {}};
   return result;
@@ -316,6 +326,7 @@ MinimumPeakResult minimum_peak_plan(const ModalModel<double>& model, const RestT
     internal::validate_control_rate(options.control_rate, model);
     return internal::minimum_peak_steps(model, move, options);
   }
+  options.family = internal::effective_family(options.family, options.rate_limit, options.robustness);
   const internal::FamilySize size = internal::resolve_family(options.family, model.modes());
   if (travel == 0) {
     internal::NormalisedOptimum still;

@@ -28,6 +28,7 @@ MinimumTimeResult minimum_time_plan(const ModalModel<double>& model, const RestT
     internal::validate_control_rate(options.control_rate, model);
     return internal::minimum_time_steps(model, move, options);
   }
+  options.family = internal::effective_family(options.family, options.rate_limit, options.robustness);
   internal::resolve_family(options.family, model.modes());
   const double travel = move.travel();
   const double J = model.total_inertia();
@@ -50,7 +51,7 @@ MinimumTimeResult minimum_time_plan(const ModalModel<double>& model, const RestT
     }
     lp_solves += optimum.solves;
     if (!optimum.feasible) return kUnbounded;
-    const double peak = J * std::abs(travel) / (T * T) * optimum.bound;
+    const double peak = J * std::abs(travel) / (T * T) * optimum.peak;
     if (peak <= options.torque_limit && (!best || T < best_T)) {
       best = optimum;
       best_T = T;

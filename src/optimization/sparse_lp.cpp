@@ -65,6 +65,8 @@ void SparseLp::add_row(const std::vector<int>& columns, const std::vector<double
   impl_->upper.push_back(clp_bound(upper));
 }
 
+void SparseLp::limit_iterations(int count) { impl_->simplex.setMaximumIterations(count); }
+
 void SparseLp::start_at_bounds(const std::vector<double>& start) { impl_->start = start; }
 
 int SparseLp::rows() const { return impl_->simplex.numberRows() + static_cast<int>(impl_->lower.size()); }

@@ -30,6 +30,8 @@ class SparseLp {
   /// A starting point for the first solve: column j nonbasic at its upper bound where start[j] > 0, at its lower
   /// bound where start[j] < 0 (a guess of the optimum's signs saves most of the simplex iterations).
   void start_at_bounds(const std::vector<double>& start);
+  /// At most `count` simplex iterations a solve (then the status says so).
+  void limit_iterations(int count);
   int rows() const;
   int columns() const;
   /// Whether row `row` held at one of its bounds in the last solve (its slack nonbasic): the rows that shaped the

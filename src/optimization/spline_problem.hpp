@@ -64,8 +64,11 @@ class SplineSpectrum {
 struct NormalisedOptimum {
   bool feasible = false;
   std::string why;           // the constraints that cannot be met, when infeasible
-  Eigen::VectorXd controls;  // all control points, 0 .. 1
-  double bound = 0;          // the LP's peak of tau~ on its grid
+  Eigen::VectorXd controls;  // all control points: y's (0 .. 1), or w = y'' 's when `acceleration`
+  bool acceleration = false; // the controls are w's, on `breakpoints` (SmoothMethod::refined)
+  std::vector<double> breakpoints;  // the knots' breakpoints when not the family's
+  double bound = 0;          // the LP's peak of tau~: on its grid (a lower bound), or of the Bernstein coefficients
+  double peak = 0;           // the peak of tau~ the minimum-time search compares: the grid's bound, or the true one
   int solves = 0;
   int grid_points = 0;
 };

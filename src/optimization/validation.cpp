@@ -10,7 +10,9 @@ namespace flexarm::optimization::internal {
 
 FamilySize resolve_family(const ProfileFamily& family, int modes) {
   FamilySize size;
-  size.degree = family.degree == 0 ? 2 * modes + 4 : family.degree;
+  // The refined LP's default has four more degrees: its pieces follow the modes' oscillation with fewer intervals.
+  const int default_degree = family.method == SmoothMethod::refined ? 2 * modes + 8 : 2 * modes + 4;
+  size.degree = family.degree == 0 ? default_degree : family.degree;
   detail::require(size.degree >= 2 * modes + 3 && size.degree < kMaxCoefficients - 1, "family.degree", size.degree,
                   std::to_string(2 * modes + 3) + " (2 n_e + 3, for a continuous torque) to " +
                       std::to_string(kMaxCoefficients - 2));
@@ -21,11 +23,20 @@ FamilySize resolve_family(const ProfileFamily& family, int modes) {
                       std::to_string(2 * fixed) + " fixed ones) to 4096");
   detail::require(std::isfinite(family.grading) && family.grading >= 0 && family.grading < 1, "family.grading",
                   family.grading, "[0, 1)");
+  detail::require(std::isfinite(family.finest) && family.finest >= 1e-5 && family.finest <= 0.1, "family.finest",
+                  family.finest, "1e-5 to 0.1 (of T)");
   size.grid = family.grid == 0 ? 12 : family.grid;
   detail::require(size.grid >= 2 && size.grid <= 1000, "family.grid", size.grid, "2 to 1000 points per interval");
   detail::require(family.refinements >= 0 && family.refinements <= 100, "family.refinements", family.refinements,
                   "0 to 100");
   return size;
+}
+
+ProfileFamily effective_family(const ProfileFamily& family, const std::optional<double>& rate_limit,
+                               const std::optional<RobustnessBand>& robustness) {
+  ProfileFamily effective = family;
+  if (rate_limit || robustness) effective.method = SmoothMethod::grid;
+  return effective;
 }
 
 void validate_band(const RobustnessBand& band, int modes) {

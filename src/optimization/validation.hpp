@@ -18,6 +18,10 @@ struct FamilySize {
 /// @throws InvalidInput for a degree, interval count, grading, grid or refinement count out of range.
 FamilySize resolve_family(const ProfileFamily& family, int modes);
 
+/// The family as solved: SmoothMethod::refined takes no rate limit or robustness band, the grid LP does.
+ProfileFamily effective_family(const ProfileFamily& family, const std::optional<double>& rate_limit,
+                               const std::optional<RobustnessBand>& robustness);
+
 /// @throws InvalidInput for a band, sample count, polygon or tolerance out of range.
 void validate_band(const RobustnessBand& band, int modes);
 

@@ -56,9 +56,10 @@ struct CompareOptions {
   std::vector<double> frequency_errors{0.05, 0.10, 0.20};
   /// The curves' frequency errors (default -30 % .. +30 % in steps of 1 %).
   std::vector<double> curve_errors;
-  /// The LP family of the three optimised methods (32 intervals: docs/optimization.md's minimum-time numbers).
+  /// The LP family of the three optimised methods (the grid LP on 32 intervals: docs/optimization.md's numbers).
   ProfileFamily family = [] {
     ProfileFamily f;
+    f.method = SmoothMethod::grid;
     f.intervals = 32;
     return f;
   }();

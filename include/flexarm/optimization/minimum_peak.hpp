@@ -58,10 +58,26 @@ struct RobustnessBand {
 std::vector<double> unshaped_bang_bang_tolerance(const ModalModel<double>& model, double torque_limit,
                                                  double fraction = 0.05);
 
+/// How the smooth family's LP places its knots and bounds the peak.
+enum class SmoothMethod {
+  /// Knots crowded at the switches of the steps optimum at a coarse rate, the peak bounded on every knot interval by
+  /// the Bernstein coefficients of the torque (a bound that holds everywhere). Without a rate limit or a robustness
+  /// band; with either, `grid` is used.
+  refined,
+  /// `intervals` uniform (or graded) knot intervals, the peak held on a grid refined at the peaks it missed.
+  grid
+};
+
 /// The spline family and the LP grid.
 struct ProfileFamily {
-  int intervals = 64;  ///< knot intervals (64: within 4 % of the piecewise-constant optimum on the paper's example)
-  int degree = 0;      ///< spline degree (0: 2 n_e + 4, the torque rate continuous)
+  SmoothMethod method = SmoothMethod::refined;
+  /// Knot intervals: the uniform ones beside the crowded knots (refined: 96, 1.6 % above the piecewise-constant
+  /// optimum on the paper's example), or all of them (grid: 64 intervals were within 4 %).
+  int intervals = 96;
+  /// refined: the shortest knot interval at a switch, as a fraction of T (knots at +-1, 2, 4, ... of it; finer ones
+  /// make the LP's rows ill-conditioned, as the torque's terms grow as 1 / (omega_n T h)^(2 n_e)).
+  double finest = 4e-3;
+  int degree = 0;      ///< spline degree (0: 2 n_e + 4 for grid, the torque rate continuous; 2 n_e + 8 for refined)
   int grid = 12;       ///< torque constraint points per interval (peaks between them are added by refinement)
   int refinements = 6; ///< rounds of adding the peaks the grid missed
   /// Knot grading a in [0, 1): breakpoints x_k = u - a sin(4 pi u) / (4 pi), u = k / intervals, so that the
