@@ -136,7 +136,7 @@ NormalisedOptimum solve_refined(const ModalModel<double>& model, double T, doubl
   const int q = resolve_family(options.family, n).degree - 2;  // w's degree: y's less two
   // The guide: the steps optimum with ~12 steps a period of the highest mode (its switches to a twelfth of it).
   constexpr double kTwoPi = 6.283185307179586;
-  const double cycles = model.frequencies()(n - 1) * T / kTwoPi;
+  const double cycles = n > 0 ? model.frequencies()(n - 1) * T / kTwoPi : 1.0;
   const int steps = std::clamp(static_cast<int>(std::ceil(12 * cycles)), 8 * n + 8, 4000);
   const StepsOptimum guide = solve_steps(model, steps, T, travel, StepsLimits{});
   NormalisedOptimum optimum;
@@ -236,7 +236,7 @@ NormalisedOptimum solve_refined(const ModalModel<double>& model, double T, doubl
   optimum.controls /= reached;
   std::vector<Eigen::VectorXd> coefficients;
   for (int k = 0; k < basis.intervals(); ++k) {
-    coefficients.push_back(interval_rows[static_cast<std::size_t>(k)] * optimum.controls.segment(k, q + 1));
+    coefficients.emplace_back(interval_rows[static_cast<std::size_t>(k)] * optimum.controls.segment(k, q + 1));
     optimum.bound = std::max(optimum.bound, coefficients.back().cwiseAbs().maxCoeff());
   }
   // The true peak, to 1e-12 of it.
