@@ -331,7 +331,8 @@ MinimumPeakResult minimum_peak_plan(const ModalModel<double>& model, const RestT
   if (travel == 0) {
     internal::NormalisedOptimum still;
     still.feasible = true;
-    still.controls = Eigen::VectorXd::Zero(options.family.intervals + size.degree);
+    still.controls = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(family_breakpoints(options.family).size()) - 1 +
+                                           size.degree);
     return internal::result_from(model, move, still, options.family);
   }
   const internal::NormalisedOptimum optimum = internal::solve_normalised(model, move.duration, travel, options);

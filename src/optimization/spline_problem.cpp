@@ -5,12 +5,14 @@
 #include <boost/math/constants/constants.hpp>
 #include <cmath>
 
+#include "validation.hpp"
+
 namespace flexarm::optimization {
 
 std::vector<double> family_breakpoints(const ProfileFamily& family) {
   constexpr double kPi = boost::math::double_constants::pi;
   std::vector<double> points;
-  const int N = std::max(family.intervals, 1);
+  const int N = std::max(internal::family_intervals(family), 1);
   for (int k = 0; k <= N; ++k) {
     const double u = double(k) / N;
     points.push_back(u - family.grading * std::sin(4 * kPi * u) / (4 * kPi));

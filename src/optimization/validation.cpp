@@ -8,8 +8,14 @@
 
 namespace flexarm::optimization::internal {
 
+int family_intervals(const ProfileFamily& family) {
+  if (family.intervals != 0) return family.intervals;
+  return family.method == SmoothMethod::refined ? 96 : 64;
+}
+
 FamilySize resolve_family(const ProfileFamily& family, int modes) {
   FamilySize size;
+  size.intervals = family_intervals(family);
   // The refined LP's default has four more degrees: its pieces follow the modes' oscillation with fewer intervals.
   const int default_degree = family.method == SmoothMethod::refined ? 2 * modes + 8 : 2 * modes + 4;
   size.degree = family.degree == 0 ? default_degree : family.degree;
@@ -17,8 +23,8 @@ FamilySize resolve_family(const ProfileFamily& family, int modes) {
                   std::to_string(2 * modes + 3) + " (2 n_e + 3, for a continuous torque) to " +
                       std::to_string(kMaxCoefficients - 2));
   const int fixed = 2 * modes + 2;
-  detail::require(family.intervals >= 1 && family.intervals + size.degree > 2 * fixed && family.intervals <= 4096,
-                  "family.intervals", family.intervals,
+  detail::require(size.intervals >= 1 && size.intervals + size.degree > 2 * fixed && size.intervals <= 4096,
+                  "family.intervals", size.intervals,
                   "from " + std::to_string(2 * fixed - size.degree + 1) + " (more control points than the " +
                       std::to_string(2 * fixed) + " fixed ones) to 4096");
   detail::require(std::isfinite(family.grading) && family.grading >= 0 && family.grading < 1, "family.grading",

@@ -11,9 +11,13 @@ namespace flexarm::optimization::internal {
 
 /// The family's spline degree and grid, defaults resolved.
 struct FamilySize {
+  int intervals = 0;
   int degree = 0;
   int grid = 0;
 };
+
+/// The family's interval count, 0 resolved: 96 for the refined LP, 64 for the grid LP.
+int family_intervals(const ProfileFamily& family);
 
 /// @throws InvalidInput for a degree, interval count, grading, grid or refinement count out of range.
 FamilySize resolve_family(const ProfileFamily& family, int modes);

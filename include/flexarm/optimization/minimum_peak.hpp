@@ -71,9 +71,9 @@ enum class SmoothMethod {
 /// The spline family and the LP grid.
 struct ProfileFamily {
   SmoothMethod method = SmoothMethod::refined;
-  /// Knot intervals: the uniform ones beside the crowded knots (refined: 96, 1.6 % above the piecewise-constant
-  /// optimum on the paper's example), or all of them (grid: 64 intervals were within 4 %).
-  int intervals = 96;
+  /// Knot intervals: the uniform ones beside the crowded knots (refined; 0: 96, 1.6 % above the piecewise-constant
+  /// optimum on the paper's example), or all of them (grid; 0: 64, within 4 %).
+  int intervals = 0;
   /// refined: the shortest knot interval at a switch, as a fraction of T (knots at +-1, 2, 4, ... of it; finer ones
   /// make the LP's rows ill-conditioned, as the torque's terms grow as 1 / (omega_n T h)^(2 n_e)).
   double finest = 4e-3;
