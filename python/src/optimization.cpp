@@ -216,9 +216,10 @@ void bind_optimization(py::module_& module) {
       [](const ModalModel<double>& model, double final_angle, double duration, double initial_angle,
          const py::object& family, std::optional<double> rate_limit, std::optional<double> torque_limit,
          const std::optional<RobustnessBand>& robustness, double control_rate, std::optional<double> band,
-         std::optional<double> tolerance) {
+         std::optional<double> tolerance, std::optional<int> iteration_limit) {
         const FamilyChoice choice = family_of(family);
         MinimumPeakOptions options;
+        options.iteration_limit = iteration_limit;
         options.torque_family = choice.torque_family;
         options.family = choice.spline;
         options.control_rate = control_rate;
@@ -231,27 +232,29 @@ void bind_optimization(py::module_& module) {
       py::arg("model"), py::arg("final_angle"), py::arg("duration"), py::arg("initial_angle") = 0.0,
       py::arg("family") = "smooth", py::arg("rate_limit") = py::none(), py::arg("torque_limit") = py::none(),
       py::arg("robustness") = py::none(), py::arg("control_rate") = 1000.0, py::arg("band") = py::none(),
-      py::arg("tolerance") = py::none(),
+      py::arg("tolerance") = py::none(), py::arg("iteration_limit") = py::none(),
       "minimum_peak_plan(model, final_angle, duration, initial_angle=0.0, family='smooth', rate_limit=None,\n"
-      "                  torque_limit=None, robustness=None, control_rate=1000.0, band=None, tolerance=None)\n"
-      "                  -> MinimumPeakResult\n\n"
+      "                  torque_limit=None, robustness=None, control_rate=1000.0, band=None, tolerance=None,\n"
+      "                  iteration_limit=None) -> MinimumPeakResult\n\n"
       "The rest-to-rest plan of duration T [s] with the lowest peak torque (a linear program), as\n"
       "`flexarm plan --profile min-peak`. family: 'smooth' (a B-spline design output, torque and torque rate\n"
       "continuous; a ProfileFamily sets its spline and grid) or 'steps' (the torque held over each period of\n"
       "control_rate [Hz], the exact optimum for such a controller; T a whole number of periods). Optionally\n"
       "|tau_d'| <= rate_limit [N m/s], and robustness: a RobustnessBand, or band B and tolerance V as the tool's\n"
       "--band and --tolerance (residual <= V x the unshaped envelope for every frequency error in +-B).\n"
+      "iteration_limit (steps family, the tool's --iteration-limit): the most simplex iterations its LPs may take.\n"
       "Raises InvalidInput for a bad move, family, rate or limit; InfeasibleLimits when the limits cannot be met\n"
-      "(or the optimum exceeds torque_limit); LpError.");
+      "(or the optimum exceeds torque_limit); LpError (naming CLP's status, e.g. iteration_limit spent).");
 
   module.def(
       "minimum_time_plan",
       [](const ModalModel<double>& model, double final_angle, double torque_limit, double initial_angle,
          std::optional<double> rate_limit, const std::optional<RobustnessBand>& robustness, const py::object& family,
          double relative_tolerance, double longest, double control_rate, std::optional<double> band,
-         std::optional<double> tolerance) {
+         std::optional<double> tolerance, std::optional<int> iteration_limit) {
         const FamilyChoice choice = family_of(family);
         MinimumTimeOptions options;
+        options.iteration_limit = iteration_limit;
         options.torque_limit = torque_limit;
         options.torque_family = choice.torque_family;
         options.family = choice.spline;
@@ -266,13 +269,14 @@ void bind_optimization(py::module_& module) {
       py::arg("model"), py::arg("final_angle"), py::arg("torque_limit"), py::arg("initial_angle") = 0.0,
       py::arg("rate_limit") = py::none(), py::arg("robustness") = py::none(), py::arg("family") = "smooth",
       py::arg("relative_tolerance") = 1e-3, py::arg("longest") = 1e3, py::arg("control_rate") = 1000.0,
-      py::arg("band") = py::none(), py::arg("tolerance") = py::none(),
+      py::arg("band") = py::none(), py::arg("tolerance") = py::none(), py::arg("iteration_limit") = py::none(),
       "minimum_time_plan(model, final_angle, torque_limit, initial_angle=0.0, rate_limit=None, robustness=None,\n"
       "                  family='smooth', relative_tolerance=1e-3, longest=1e3, control_rate=1000.0, band=None,\n"
-      "                  tolerance=None) -> MinimumTimeResult\n\n"
+      "                  tolerance=None, iteration_limit=None) -> MinimumTimeResult\n\n"
       "The shortest rest-to-rest move with |tau_d| <= torque_limit [N m], as `flexarm plan --profile min-time`:\n"
       "in the smooth family to relative_tolerance on T, in the steps family exactly (the fewest periods of\n"
-      "control_rate [Hz]). family, rate_limit, robustness, band and tolerance as in minimum_peak_plan().\n"
+      "control_rate [Hz]). family, rate_limit, robustness, band, tolerance and iteration_limit as in\n"
+      "minimum_peak_plan().\n"
       "Raises InvalidInput for torque_limit <= 0, equal angles or other bad input; InfeasibleLimits when no T up\n"
       "to `longest` meets the limits; LpError.");
 

@@ -153,3 +153,17 @@ def test_the_docs_example_runs(capsys):
     # docs/optimal_profiles.md: min-time under 1 N m in the steps family is 1.59 s at 200 Hz (1.588 s at 1 kHz), ZVD
     # 1.956 s; min-peak at T = 2 s is just above the rigid floor 0.6274 N m.
     assert "rigid floor 0.6274 N m" in printed and "min-time 1.590 s, ZVD-shaped bang-bang 1.956 s" in printed, printed
+
+
+def test_iteration_limit_as_the_tool(model, steps_plan):
+    # Five simplex iterations cannot reach the 1000-step optimum (tens are needed): LpError naming CLP's status.
+    with pytest.raises(flexarm.LpError, match="CLP stopped on iterations or time.*iteration_limit spent"):
+        flexarm.minimum_peak_plan(model, 90 * DEGREE, 2.0, family="steps", control_rate=RATE, iteration_limit=5)
+    with pytest.raises(flexarm.LpError, match="iteration_limit spent"):
+        flexarm.minimum_time_plan(model, 90 * DEGREE, 1.0, family="steps", control_rate=200, iteration_limit=5)
+    # A budget the solve does not reach leaves it as it was: the same doubles.
+    same = flexarm.minimum_peak_plan(model, 90 * DEGREE, 2.0, family="steps", control_rate=RATE,
+                                     iteration_limit=10 ** 6)
+    assert same.peak == steps_plan.peak
+    assert "iteration_limit = 0 is invalid" in message_of(lambda: flexarm.minimum_peak_plan(
+        model, 90 * DEGREE, 2.0, family="steps", control_rate=RATE, iteration_limit=0))
