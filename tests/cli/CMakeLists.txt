@@ -7,4 +7,6 @@ foreach(source IN LISTS cli_tests)
   target_compile_definitions(${name} PRIVATE FLEXARM_CLI_BINARY="$<TARGET_FILE:flexarm_cli>")
   add_dependencies(${name} flexarm_cli)
 endforeach()
+# The bad-input cases in two sources of one executable (one more link would cost more than the split saves).
+target_sources(test_cli_errors PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors_optimal_identify.cpp)
 
