@@ -30,6 +30,7 @@
 #include "flexarm/modal_model.hpp"
 #include "flexarm/operator_polynomial.hpp"
 #include "flexarm/plan_rows.hpp"
+#include "flexarm/plan_sums.hpp"
 #include "flexarm/profile.hpp"
 #include "flexarm/state_history.hpp"
 #include "flexarm/torque_response.hpp"
@@ -184,24 +185,14 @@ class Plan {
     Eigen::Matrix<Scalar, kQuantities, 1, 0, kMaxQuantities, 1> values(coefficients_.rows());
     if (parity_split_) {
       // Odd rows take T_1, T_3, ... (plus their constant), even rows T_0/2, T_2, ...: half the products.
-      const Eigen::Index odd_count = odd_table_.cols(), even_count = even_table_.cols();
-      Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, kMaxCoefficients / 2 + 1, 1> odd_basis(odd_count),
-          even_basis(even_count);
-      // T_(2j+1) = 2u T_(2j) - T_(2j-1) and T_(2j+2) = 2u T_(2j+1) - T_(2j), two steps at a time.
-      const Scalar two_u = 2 * u;
-      Scalar even_term(1), odd_term = u;
-      even_basis(0) = Scalar(1) / 2;
-      for (Eigen::Index j = 0; j < odd_count; ++j) {
-        odd_basis(j) = odd_term;
-        even_term = two_u * odd_term - even_term;
-        if (j + 1 < even_count) even_basis(j + 1) = even_term;
-        odd_term = two_u * even_term - odd_term;
-      }
+      Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, kMaxCoefficients / 2 + 1, 1> odd_basis(odd_table_.cols()),
+          even_basis(even_table_.cols());
+      detail::parity_basis(u, odd_basis, even_basis);
       Eigen::Matrix<Scalar, kOddRows, 1, 0, kMaxOddRows, 1> odd_values = odd_constants_;
       Eigen::Matrix<Scalar, kEvenRows, 1, 0, kMaxEvenRows, 1> even_values(even_table_.rows());
-      accumulate(odd_table_, odd_basis, odd_values);
+      detail::accumulate<Modes>(odd_table_, odd_basis, odd_values);
       even_values.setZero();
-      accumulate(even_table_, even_basis, even_values);
+      detail::accumulate<Modes>(even_table_, even_basis, even_values);
       values.head(odd_table_.rows()) = odd_values;
       values.tail(even_table_.rows()) = even_values;
     } else {
@@ -209,7 +200,7 @@ class Plan {
       Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, kMaxCoefficients, 1> basis(count);
       detail::chebyshev_basis(u, basis);
       values.setZero();
-      accumulate(coefficients_.middleCols(piece * count, count), basis, values);
+      detail::accumulate<Modes>(coefficients_.middleCols(piece * count, count), basis, values);
     }
 
     out.time = t;
@@ -347,18 +338,6 @@ class Plan {
     for (int i = 0; i < n; ++i) {
       control_coefficients_.row(1) += model_.hub_gains()(i) * coefficients_.row(Rows::deflection(i));
       control_coefficients_.row(2) += model_.hub_gains()(i) * coefficients_.row(Rows::deflection_rate(n, i));
-    }
-  }
-
-
-  /// values += table * basis. With a compile-time row count, column by column (the fixed-size axpy vectorises
-  /// fully); with a run-time one, Eigen's matrix-vector kernel is faster.
-  template <class Table, class Basis, class Values>
-  static void accumulate(const Table& table, const Basis& basis, Values& values) noexcept {
-    if constexpr (Modes == Eigen::Dynamic) {
-      values.noalias() += table * basis;
-    } else {
-      for (Eigen::Index k = 0; k < table.cols(); ++k) values.noalias() += basis(k) * table.col(k);
     }
   }
 

@@ -1,0 +1,37 @@
+/// @file
+/// The sums a Plan's evaluator forms at a time t: the Chebyshev basis split by parity for a symmetric plan's packed
+/// tables (plan_rows.hpp), and table times basis.
+#pragma once
+
+#include <Eigen/Core>
+
+namespace flexarm::detail {
+
+/// T_1, T_3, ... into `odd_basis` and T_0 / 2, T_2, ... into `even_basis` (their sizes given), by
+/// T_(2j+1) = 2u T_(2j) - T_(2j-1) and T_(2j+2) = 2u T_(2j+1) - T_(2j), two steps at a time.
+template <class Scalar, class OddBasis, class EvenBasis>
+void parity_basis(const Scalar& u, OddBasis& odd_basis, EvenBasis& even_basis) noexcept {
+  const Eigen::Index odd_count = odd_basis.size(), even_count = even_basis.size();
+  const Scalar two_u = 2 * u;
+  Scalar even_term(1), odd_term = u;
+  even_basis(0) = Scalar(1) / 2;
+  for (Eigen::Index j = 0; j < odd_count; ++j) {
+    odd_basis(j) = odd_term;
+    even_term = two_u * odd_term - even_term;
+    if (j + 1 < even_count) even_basis(j + 1) = even_term;
+    odd_term = two_u * even_term - odd_term;
+  }
+}
+
+/// values += table * basis. With a compile-time row count (`Modes` fixed), column by column (the fixed-size axpy
+/// vectorises fully); with a run-time one, Eigen's matrix-vector kernel is faster.
+template <int Modes, class Table, class Basis, class Values>
+void accumulate(const Table& table, const Basis& basis, Values& values) noexcept {
+  if constexpr (Modes == Eigen::Dynamic) {
+    values.noalias() += table * basis;
+  } else {
+    for (Eigen::Index k = 0; k < table.cols(); ++k) values.noalias() += basis(k) * table.col(k);
+  }
+}
+
+}  // namespace flexarm::detail
