@@ -9,6 +9,7 @@
 #include <flexarm/planner.hpp>
 
 #include "naive_planner.hpp"
+#include "vibrating_state.hpp"
 
 namespace {
 
@@ -77,6 +78,20 @@ void fresh_plan_of_remaining_time(benchmark::State& state) {
 BENCHMARK(fresh_plan_of_remaining_time)->Name("rest_to_rest/modes:3/t_now_tenths")->Arg(10)->Arg(18)
     ->Unit(benchmark::kMicrosecond);
 
+// The longest transfer of the state-to-state window (docs/state_to_state.md): from a vibrating, moving state to
+// rest 1.1 rad away in T = 100 s, n_e = 3, 6, 10 (35, 134 and 435 pieces of degree 255), the end check included.
+void state_to_state_window(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const auto& model = model_with(n);
+  const auto initial = flexarm::testing::vibrating_state(n);
+  for (auto _ : state) {
+    auto plan = flexarm::plan_state_to_state(model, initial, flexarm::ArmState<double>::rest(1.2, n), 100.0);
+    benchmark::DoNotOptimize(plan.peak_torque());
+  }
+}
+BENCHMARK(state_to_state_window)->Name("state_to_state/T:100/modes")->Arg(3)->Arg(6)->Arg(10)
+    ->Unit(benchmark::kMillisecond);
+
 void plan_naive(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const auto& model = model_with(n);
@@ -88,7 +103,8 @@ void plan_naive(benchmark::State& state) {
 BENCHMARK(plan_naive)->Arg(3)->Arg(10)->Arg(20)->Unit(benchmark::kMicrosecond);
 
 // The planners' final check (plan_flexarm includes it): the exact response to the torque, each mode by the
-// particular solution where it is accurate enough, against the baseline of Duhamel quadrature for every mode.
+// particular solution where it is accurate enough, against the baseline of Duhamel's integral for every mode (in
+// closed form against the torque's Chebyshev moments, computed once for all modes).
 void torque_response_flexarm(benchmark::State& state) {
   const auto& model = model_with(static_cast<int>(state.range(0)));
   const auto plan = flexarm::plan_rest_to_rest(model, flexarm::RestToRest<double>{0, kQuarterTurn, 2.0});
@@ -103,9 +119,10 @@ void torque_response_quadrature(benchmark::State& state) {
   const Eigen::VectorXd torque = plan.coefficients().row(0).transpose();  // one piece
   for (auto _ : state) {
     double sum = 0;
+    flexarm::detail::TorqueMoments<double> moments(torque);
     for (int i = 0; i < model.modes(); ++i)
       sum += flexarm::detail::quadrature_step<double>(torque, model.frequencies()(i), 0.0, model.input_gains()(i),
-                                                      {0, 0}, 2.0)
+                                                      {0, 0}, 2.0, &moments)
                  .deflection;
     benchmark::DoNotOptimize(sum);
   }

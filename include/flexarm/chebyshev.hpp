@@ -8,11 +8,13 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <boost/math/constants/constants.hpp>
 #include <boost/math/special_functions/chebyshev.hpp>
 #include <boost/math/tools/toms748_solve.hpp>
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 namespace flexarm {
 namespace detail {
@@ -42,16 +44,20 @@ Eigen::Matrix<Scalar, Rows, Eigen::Dynamic> chebyshev_from_lobatto(
   // u_j = -cos(pi j / N), so T_k(u_j) = (-1)^k cos(pi j k / N): a table of cos(pi m / N), m mod 2N, serves all.
   Eigen::Matrix<Scalar, Eigen::Dynamic, 1> cosines(2 * n);
   for (Eigen::Index m = 0; m < 2 * n; ++m) cosines(m) = cos(pi * Scalar(m) / Scalar(n));
+  // The transform as one matrix product (values times the DCT-I matrix), which Eigen blocks and vectorises.
+  Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> transform(n + 1, n + 1);
+  const Scalar scale = Scalar(2) / Scalar(n);
   for (Eigen::Index k = 0; k <= n; ++k) {
+    // the last Lobatto coefficient is halved, like c_0 (kept in Boost's c_0/2 form)
+    const Scalar column_scale = (k % 2 == 1 ? -scale : scale) * (k == n ? Scalar(0.5) : Scalar(1));
+    Eigen::Index index = 0;  // j k mod 2N
     for (Eigen::Index j = 0; j <= n; ++j) {
-      Scalar weight = cosines((j * k) % (2 * n));
-      if (k % 2 == 1) weight = -weight;
-      if (j == 0 || j == n) weight /= 2;
-      coefficients.col(k) += weight * values.col(j);
+      transform(j, k) = column_scale * cosines(index) * (j == 0 || j == n ? Scalar(0.5) : Scalar(1));
+      index += k;
+      if (index >= 2 * n) index -= 2 * n;
     }
   }
-  coefficients *= Scalar(2) / Scalar(n);
-  coefficients.col(n) /= 2;  // the last Lobatto coefficient is halved, like c_0 (kept in Boost's c_0/2 form)
+  coefficients.noalias() = values * transform;
   return coefficients;
 }
 
@@ -65,15 +71,78 @@ void chebyshev_basis(const Scalar& u, Basis& basis) noexcept {
   basis(0) = Scalar(1) / 2;
 }
 
+/// sum' c_k T_k(u) at every u of `grid`, by Clenshaw's recurrence (in Boost's order of operations, so each value
+/// is Boost's), eight points at a time: their independent chains fill the pipeline one chain leaves idle.
+template <class Scalar>
+void clenshaw_on_grid(const Scalar* c, Eigen::Index size, const std::vector<Scalar>& grid, std::vector<Scalar>& out) {
+  constexpr std::size_t kBatch = 8;
+  out.resize(grid.size());
+  for (std::size_t first = 0; first < grid.size(); first += kBatch) {
+    const std::size_t count = std::min(kBatch, grid.size() - first);
+    std::array<Scalar, kBatch> x{}, b1{}, b2{};
+    for (std::size_t p = 0; p < count; ++p) x[p] = grid[first + p];
+    if (size < 2) {
+      for (std::size_t p = 0; p < count; ++p) out[first + p] = size == 0 ? Scalar(0) : c[0] / 2;
+      continue;
+    }
+    b1.fill(c[size - 1]);
+    for (Eigen::Index j = size - 2; j >= 1; --j) {
+      for (std::size_t p = 0; p < kBatch; ++p) {
+        const Scalar next = 2 * x[p] * b1[p] - b2[p] + c[j];
+        b2[p] = b1[p];
+        b1[p] = next;
+      }
+    }
+    for (std::size_t p = 0; p < count; ++p) out[first + p] = x[p] * b1[p] - b2[p] + c[0] / 2;
+  }
+}
+
+/// How many leading coefficients of c[0 .. size) carry f to within eps sum |c_k|: the tail after them is dropped
+/// where f is only sampled for its sign or a bracket.
+template <class Scalar>
+Eigen::Index significant_size(const Scalar* c, Eigen::Index size) {
+  using std::abs;
+  Scalar total(0);
+  for (Eigen::Index k = 0; k < size; ++k) total += abs(c[k]);
+  const Scalar negligible = std::numeric_limits<Scalar>::epsilon() * total;
+  Scalar tail(0);
+  Eigen::Index kept = size;
+  while (kept > 2 && tail + abs(c[kept - 1]) <= negligible) tail += abs(c[--kept]);
+  return kept;
+}
+
 /// max |f| over `pieces` Chebyshev series of one degree, stored one after the other (degree + 1 coefficients a
 /// piece) in `values`, given their derivatives (`rates`, any positive multiple: only their zeros count): the piece
-/// ends, and every zero of f' bracketed on a grid finer than its zero spacing.
+/// ends, and every zero of f' bracketed on a grid finer than its zero spacing (f' summed there without the tail of
+/// its series below eps of its coefficients: that moves only signs of f' within rounding of zero). A bracket is
+/// refined only if its extremum could beat the largest value of f at the brackets' ends and neighbours: the grid is
+/// 8 times finer than the zeros of f', so f' is close to linear across a bracket and its neighbours, and f rises
+/// inside by less than it changes over the steepest of these three intervals; twice that is the margin.
 template <class Scalar>
 Scalar max_abs_chebyshev(const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& values,
                          const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& rates, int degree, int pieces) {
   using std::abs;
   using std::cos;
+  using std::sin;
   const Eigen::Index width = degree + 1;
+  const int intervals = 8 * degree + 64;
+  // Chebyshev-spaced grid: extrema crowd towards the ends like the polynomial's oscillations. u_k = -cos(pi k / K)
+  // by rotation (a sampling grid: its few-ulp drift over K steps moves no value, only where it is taken).
+  std::vector<Scalar> grid(static_cast<std::size_t>(intervals) + 1);
+  const Scalar step = boost::math::constants::pi<Scalar>() / Scalar(intervals);
+  const Scalar step_cos = cos(step), step_sin = sin(step);
+  Scalar cosine(1), sine(0);
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    grid[k] = -cosine;
+    const Scalar next = cosine * step_cos - sine * step_sin;
+    sine = sine * step_cos + cosine * step_sin;
+    cosine = next;
+  }
+  grid.front() = Scalar(-1);
+  grid.back() = Scalar(1);
+  const auto last = static_cast<std::size_t>(intervals);
+  std::vector<Scalar> rate_grid, points, point_values;
+  std::vector<std::size_t> brackets, indices;
   Scalar peak(0);
   for (int piece = 0; piece < pieces; ++piece) {
     const Scalar* value_table = values.data() + piece * width;
@@ -86,21 +155,40 @@ Scalar max_abs_chebyshev(const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& values,
     };
     peak = std::max({peak, abs(value_at(Scalar(-1))), abs(value_at(Scalar(1)))});
     if (std::all_of(rate_table, rate_table + width, [](const Scalar& c) { return c == 0; })) continue;  // a step
-    const int intervals = 8 * degree + 64;
-    Scalar u_left(-1), rate_left = rate_at(u_left);
-    for (int k = 1; k <= intervals; ++k) {
-      // Chebyshev-spaced grid: extrema crowd towards the ends like the polynomial's oscillations.
-      const Scalar u_right = -cos(boost::math::constants::pi<Scalar>() * Scalar(k) / Scalar(intervals));
-      const Scalar rate_right = rate_at(u_right);
-      if ((rate_left < 0) != (rate_right < 0) && rate_left != 0 && rate_right != 0) {
-        std::uintmax_t iterations = 100;
-        const auto bracket = boost::math::tools::toms748_solve(
-            rate_at, u_left, u_right, rate_left, rate_right,
-            boost::math::tools::eps_tolerance<Scalar>(std::numeric_limits<Scalar>::digits - 3), iterations);
-        peak = std::max(peak, abs(value_at((bracket.first + bracket.second) / 2)));
-      }
-      u_left = u_right;
-      rate_left = rate_right;
+    clenshaw_on_grid(rate_table, significant_size(rate_table, width), grid, rate_grid);
+    brackets.clear();
+    indices.clear();
+    for (std::size_t k = 1; k <= last; ++k) {
+      const Scalar rate_left = rate_grid[k - 1], rate_right = rate_grid[k];
+      if ((rate_left < 0) == (rate_right < 0) || rate_left == 0 || rate_right == 0) continue;
+      brackets.push_back(k);
+      // f at the bracket's ends and their outer neighbours (indices ascend: duplicates are adjacent)
+      for (std::size_t i = k >= 2 ? k - 2 : 0; i <= std::min(k + 1, last); ++i)
+        if (indices.empty() || indices.back() < i) indices.push_back(i);
+    }
+    points.resize(indices.size());
+    for (std::size_t i = 0; i < indices.size(); ++i) points[i] = grid[indices[i]];
+    clenshaw_on_grid(value_table, width, points, point_values);
+    for (const Scalar& v : point_values) peak = std::max(peak, Scalar(abs(v)));
+    auto value_of = [&](std::size_t k) {  // f at grid index k, one of `indices`
+      return point_values[static_cast<std::size_t>(std::lower_bound(indices.begin(), indices.end(), k) -
+                                                   indices.begin())];
+    };
+    for (const std::size_t k : brackets) {
+      const Scalar left = value_of(k - 1), right = value_of(k);
+      const Scalar before = k >= 2 ? abs(left - value_of(k - 2)) : Scalar(0);
+      const Scalar after = k < last ? abs(value_of(k + 1) - right) : Scalar(0);
+      const Scalar rise = 2 * std::max({before, after, Scalar(abs(right - left))});
+      if (std::max(abs(left), abs(right)) + rise < peak) continue;
+      // the full series' signs (the trimmed one may differ within rounding of zero: then f's extremum is at a grid
+      // point, already counted)
+      const Scalar rate_left = rate_at(grid[k - 1]), rate_right = rate_at(grid[k]);
+      if ((rate_left < 0) == (rate_right < 0) || rate_left == 0 || rate_right == 0) continue;
+      std::uintmax_t iterations = 100;
+      const auto bracket = boost::math::tools::toms748_solve(
+          rate_at, grid[k - 1], grid[k], rate_left, rate_right,
+          boost::math::tools::eps_tolerance<Scalar>(std::numeric_limits<Scalar>::digits - 3), iterations);
+      peak = std::max(peak, abs(value_at((bracket.first + bracket.second) / 2)));
     }
   }
   return peak;

@@ -64,7 +64,7 @@ class FreeResponseProfile {
     }
     // Taylor coefficients of each operator (OperatorSamples order) at 0 (the rigid part) and at each mu_q.
     const int length = 2 * n + 5;  // degree of z^4 A_i (2 n + 2) and z^3 A (2 n + 3), plus one for the slope
-    taylor_.assign(points.size(), std::vector<ComplexVector>());
+    std::vector<std::vector<ComplexVector>> taylor(points.size());
     for (std::size_t p = 0; p < points.size(); ++p) {
       const int own = static_cast<int>(p) - 1;  // the mode whose factor vanishes at this point (-1: none)
       for (int op = 0; op < operator_count(); ++op) {
@@ -81,7 +81,25 @@ class FreeResponseProfile {
           const Complex value = j == own ? Complex(0) : Complex(1) + z * linear + z * z * quadratic;
           multiply(series, value, linear + Complex(2) * z * quadratic, quadratic);
         }
-        taylor_[p].push_back(series);
+        taylor[p].push_back(series);
+      }
+    }
+    // The same as real matrices (operators by terms j < length - 1), so that sample() is a few matrix-vector
+    // products: the rigid part's value (step and blend) and slope terms, then each mode's real and imaginary parts.
+    const int ops = operator_count(), terms = length - 1;
+    rigid_value_.resize(ops, terms);
+    weights_.resize(ops * (1 + 2 * n), terms);
+    for (int op = 0; op < ops; ++op) {
+      const ComplexVector& at_zero = taylor[0][static_cast<std::size_t>(op)];
+      for (int j = 0; j < terms; ++j) {
+        const auto index = static_cast<std::size_t>(j);
+        rigid_value_(op, j) = at_zero[index].real();
+        weights_(op, j) = Scalar(j + 1) * at_zero[index + 1].real();
+        for (int q = 0; q < n; ++q) {
+          const Complex& term = taylor[static_cast<std::size_t>(q) + 1][static_cast<std::size_t>(op)][index];
+          weights_(ops * (1 + 2 * q) + op, j) = term.real();
+          weights_(ops * (2 + 2 * q) + op, j) = term.imag();
+        }
       }
     }
   }
@@ -94,38 +112,32 @@ class FreeResponseProfile {
     using std::cos;
     using std::exp;
     using std::sin;
-    const int length = 2 * modes_ + 5;
-    Eigen::Matrix<Scalar, Eigen::Dynamic, 1> step(length), blend(length);
-    for (int k = 0; k < length; ++k) step(k) = shape_.derivative(k, x);
-    blend = -step;
-    blend(0) = shape_.derivative(0, 1 - x);  // 1 - s(x) = s(1 - x), without cancellation near x = 1
+    using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+    const int length = 2 * modes_ + 5, ops = operator_count();
+    Vector step(length);
+    shape_.derivatives(x, step);
+    Vector blend = -step.head(length - 1);
+    blend(0) = shape_.step(1 - x);  // 1 - s(x) = s(1 - x), without cancellation near x = 1
     const Scalar rigid = rigid_offset_ + rigid_slope_ * x;
-    ComplexVector oscillation(static_cast<std::size_t>(modes_));
-    for (std::size_t q = 0; q < oscillation.size(); ++q) {
-      const Scalar phase = exponents_[q].imag() * x;
-      const Scalar decay = exp(exponents_[q].real() * x);
-      oscillation[q] = amplitudes_[q] * Complex(Scalar(decay * cos(phase)), Scalar(decay * sin(phase)));
+    // L[s y_f + w (rho0 + rho1 x)] + sum_q Re(L[w b_q e^(mu_q x)]), each by Leibniz' rule (see the file comment).
+    const Vector blended = weights_ * blend;
+    Vector value = rigid_value_ * (final_output_ * step.head(length - 1) + rigid * blend) +
+                   rigid_slope_ * blended.head(ops);
+    for (int q = 0; q < modes_; ++q) {
+      const auto index = static_cast<std::size_t>(q);
+      const Scalar phase = exponents_[index].imag() * x;
+      const Scalar decay = exp(exponents_[index].real() * x);
+      const Complex oscillation = amplitudes_[index] * Complex(Scalar(decay * cos(phase)), Scalar(decay * sin(phase)));
+      value += oscillation.real() * blended.segment(ops * (1 + 2 * q), ops) -
+               oscillation.imag() * blended.segment(ops * (2 + 2 * q), ops);
     }
-    for (int op = 0; op < operator_count(); ++op) {
-      const ComplexVector& at_zero = taylor_[0][static_cast<std::size_t>(op)];
-      Scalar value(0);
-      for (int j = 0; j + 1 < length; ++j) {
-        const auto index = static_cast<std::size_t>(j);
-        value += final_output_ * at_zero[index].real() * step(j) +
-                 blend(j) * (at_zero[index].real() * rigid + Scalar(j + 1) * at_zero[index + 1].real() * rigid_slope_);
-      }
-      for (std::size_t q = 0; q < oscillation.size(); ++q) {
-        const ComplexVector& series = taylor_[q + 1][static_cast<std::size_t>(op)];
-        Complex sum(0);
-        for (int j = 0; j + 1 < length; ++j) sum += Complex(blend(j)) * series[static_cast<std::size_t>(j)];
-        value += Scalar((sum * oscillation[q]).real());
-      }
+    for (int op = 0; op < ops; ++op) {
       if (op < 2) {
-        out.output(op) = value;
+        out.output(op) = value(op);
       } else if (op < 6) {
-        out.full(op - 2) = value;
+        out.full(op - 2) = value(op);
       } else {
-        out.without((op - 6) / 3, (op - 6) % 3) = value;
+        out.without((op - 6) / 3, (op - 6) % 3) = value(op);
       }
     }
   }
@@ -159,7 +171,7 @@ class FreeResponseProfile {
   Scalar rigid_offset_{0}, rigid_slope_{0};
   Scalar fastest_{0};
   ComplexVector amplitudes_, exponents_;
-  std::vector<std::vector<ComplexVector>> taylor_;
+  Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> rigid_value_, weights_;
 };
 
 }  // namespace flexarm

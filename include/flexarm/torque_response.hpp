@@ -3,12 +3,11 @@
 /// Chebyshev series: the independent check that a plan's torque, and not only its tabulated states, ends the move
 /// in the state asked for. Each piece is integrated in closed form (rigid motion) or by the better conditioned of
 /// two exact methods (each mode): the polynomial particular solution when the mode oscillates fast over the piece,
-/// composite Gauss-Legendre quadrature of Duhamel's integral when it does not.
+/// Duhamel's integral in closed form against the torque's Chebyshev moments when it does not.
 #pragma once
 
 #include <Eigen/Core>
 #include <algorithm>
-#include <boost/math/quadrature/gauss.hpp>
 #include <boost/math/special_functions/chebyshev.hpp>
 #include <boost/math/special_functions/fpclassify.hpp>
 #include <cmath>
@@ -69,12 +68,14 @@ void chebyshev_ends(const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& c, Eigen::In
 /// One mode over one piece of width `width` under tau(u) = sum' c_k T_k(u), u = 2 (t - t_0) / width - 1:
 /// delta = delta_p + (free motion of what remains), delta_p = g / omega^2 sum_j beta_j tau^(j) / omega^j with
 /// 1 / (1 + 2 zeta s + s^2) = sum_j beta_j s^j (beta_j = -2 zeta beta_(j-1) - beta_(j-2)). Exact for a polynomial;
-/// its rounding is eps times the largest term, returned in `rounding`.
+/// its rounding is eps times the largest term, returned in `rounding`. The largest term only grows: once the
+/// rounding exceeds `give_up` the step stops and returns that rounding with no usable state.
 template <class Scalar>
 OscillatorState<Scalar> particular_solution_step(const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& c,
                                                  const Scalar& omega, const Scalar& zeta, const Scalar& gain,
                                                  const OscillatorState<Scalar>& start, const Scalar& width,
-                                                 Scalar& rounding) {
+                                                 Scalar& rounding,
+                                                 const Scalar& give_up = std::numeric_limits<Scalar>::infinity()) {
   using std::abs;
   using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
   // current = (2 / (width omega))^j d^j tau / du^j = tau^(j) / omega^j in t: scaled as it goes, so that high
@@ -88,6 +89,7 @@ OscillatorState<Scalar> particular_solution_step(const Eigen::Matrix<Scalar, Eig
   chebyshev_ends(current, size, at_right, at_left);
   OscillatorState<Scalar> left, right;  // delta_p and delta_p' / omega at both ends, without g / omega^2
   Scalar largest(0);
+  const Scalar rounding_per_term = 8 * eps * abs(gain / (omega * omega)) * Scalar(c.size());  // as returned below
   for (Eigen::Index j = 0; j < c.size(); ++j) {
     differentiate_chebyshev(current, size);
     --size;  // one degree less
@@ -104,6 +106,10 @@ OscillatorState<Scalar> particular_solution_step(const Eigen::Matrix<Scalar, Eig
     beta = beta_after;
     at_right = rate_right;
     at_left = rate_left;
+    if (rounding_per_term * largest > give_up) {
+      rounding = rounding_per_term * largest;
+      return {std::numeric_limits<Scalar>::quiet_NaN(), std::numeric_limits<Scalar>::quiet_NaN()};
+    }
     if (size == 0) break;
     // Each derivative's sum |c_k| is at most size^2 step times the last one, and |beta_j| <= j + 1: once that
     // ratio is below 1/2, the terms still to come add at most 2 (degree + 1) sum |c_k|.
@@ -115,47 +121,109 @@ OscillatorState<Scalar> particular_solution_step(const Eigen::Matrix<Scalar, Eig
   const Scalar k = gain / (omega * omega);
   const OscillatorState<Scalar> homogeneous =
       free_motion(omega, zeta, {start.deflection - k * left.deflection, start.rate - k * left.rate}, width);
-  rounding = 8 * eps * abs(k) * largest * Scalar(c.size());
+  rounding = rounding_per_term * largest;
   return {k * right.deflection + homogeneous.deflection, k * right.rate + homogeneous.rate};
 }
 
-/// The same by Duhamel's integral, with the 20-point Gauss-Legendre rule on panels of at most 2 rad of the mode's
-/// phase and 1/12 of the degree (exact to rounding for the polynomial times the impulse response).
+/// The Chebyshev moments nu_j = int_{-1}^{1} tau(u) T_j(u) du of one piece's torque, shared by every mode and
+/// extended on demand: T_k T_j = (T_(k+j) + T_|k-j|) / 2 and int T_n = 2 / (1 - n^2) (n even, else 0), so each
+/// moment is a sum over the degree + 1 coefficients of terms at most 2 |c_k|: its rounding is below
+/// (degree + 1) eps sum |c_k|.
+template <class Scalar>
+class TorqueMoments {
+ public:
+  using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+  explicit TorqueMoments(const Vector& c) : c_(c) { c_(0) /= 2; }
+
+  /// nu_0 .. nu_(count-1).
+  const Vector& up_to(Eigen::Index count) {
+    const Eigen::Index known = moments_.size();
+    if (count <= known) return moments_;
+    const Eigen::Index size = c_.size();
+    Vector integrals(size + count);  // int T_n, n = 0 .. degree + count - 1
+    for (Eigen::Index n = 0; n < integrals.size(); ++n)
+      integrals(n) = n % 2 == 1 ? Scalar(0) : Scalar(2) / Scalar(1 - n * n);
+    moments_.conservativeResize(count);
+    for (Eigen::Index j = known; j < count; ++j) {
+      Scalar sum(0);
+      for (Eigen::Index k = j % 2; k < size; k += 2)  // k + j odd: both integrals vanish
+        sum += c_(k) * (integrals(k + j) + integrals(k > j ? k - j : j - k));
+      moments_(j) = sum / 2;
+    }
+    return moments_;
+  }
+
+ private:
+  Vector c_;  // with c_0 halved
+  Vector moments_;
+};
+
+/// The same by Duhamel's integral, int_0^w tau(t) e^(lambda (w - t)) dt with lambda = -zeta omega + i omega_d, in
+/// closed form against the torque's Chebyshev moments (`moments`: this piece's, shared by its modes): with
+/// u = 2 t / w - 1 the kernel is g(u) = e^(beta (1 - u)), beta = lambda w / 2, whose Chebyshev coefficients are
+/// a_j = 2 e^beta I_j(-beta) (modified Bessel functions), so the integral is w / 2 sum' a_j nu_j.
+/// The a_j come from Miller's backward recurrence I_(j-1) = I_(j+1) + (2 j / z) I_j, z = -beta, normalised by
+/// g(1) = sum' a_j = 1. I_j is its minimal solution, so the recurrence is stable, and started at
+/// S = |z| + 12 |z|^(1/3) + 32 -- beyond the turning point j = |z| by twelve widths |z|^(1/3) of its Airy region,
+/// where |I_j| has fallen by e^-38 -- it is exact to a few eps (checked: the normalised |a_S| must be below
+/// eps / 1e3, else S doubles). |g| <= 1 on [-1, 1], so |a_j| <= 2: the result's rounding is a few
+/// (degree + S) eps w sum |c_k|, the same as a quadrature of the same integrand.
 template <class Scalar>
 OscillatorState<Scalar> quadrature_step(const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& c, const Scalar& omega,
                                         const Scalar& zeta, const Scalar& gain, const OscillatorState<Scalar>& start,
-                                        const Scalar& width) {
+                                        const Scalar& width, TorqueMoments<Scalar>* shared = nullptr) {
+  using std::abs;
+  using std::cbrt;
   using std::ceil;
-  using std::cos;
-  using std::exp;
-  using std::sin;
   using std::sqrt;
-  using Rule = boost::math::quadrature::gauss<Scalar, 20>;  // even: the nodes come in pairs +-x_j
+  using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+  TorqueMoments<Scalar> own(shared ? Vector::Zero(1) : c);
+  TorqueMoments<Scalar>& moments = shared ? *shared : own;
   const Scalar damped = omega * sqrt(1 - zeta * zeta), decay = zeta * omega;
-  const auto degree = static_cast<int>(c.size()) - 1;
-  const int panels = degree / 12 + 1 + static_cast<int>(ceil(omega * width / 2));
-  const Scalar panel_width = width / static_cast<Scalar>(panels);
-  Scalar deflection(0), rate(0);
-  for (int p = 0; p < panels; ++p) {
-    const Scalar middle = panel_width * (Scalar(p) + Scalar(0.5)), half = panel_width / 2;
-    for (std::size_t j = 0; j < Rule::abscissa().size(); ++j) {
-      const Scalar offset = half * Rule::abscissa()[j];
-      for (const Scalar& t : {Scalar(middle - offset), Scalar(middle + offset)}) {
-        const Scalar h = width - t;
-        const Scalar weighted_torque = half * Rule::weights()[j] *
-                                       boost::math::chebyshev_clenshaw_recurrence(
-                                           c.data(), static_cast<std::size_t>(c.size()), Scalar(2 * t / width - 1));
-        const Scalar envelope = exp(-decay * h), s = sin(damped * h) / damped;
-        deflection += envelope * s * weighted_torque;
-        rate += envelope * (cos(damped * h) - decay * s) * weighted_torque;
+  // z = -beta = (decay - i damped) w / 2; 1 / z = (z_r + i damped w / 2) / |z|^2.
+  const Scalar z_re = decay * width / 2, z_im = -damped * width / 2;
+  const Scalar size = omega * width / 2;  // |z|
+  const Scalar inverse_re = z_re / (size * size), inverse_im = -z_im / (size * size);
+  const Scalar eps = std::numeric_limits<Scalar>::epsilon();
+  const Scalar big = sqrt(std::numeric_limits<Scalar>::max()), small = 1 / big;
+  auto count = static_cast<Eigen::Index>(static_cast<double>(ceil(size + 12 * cbrt(size))) + 32);
+  Vector re, im;
+  Scalar norm_re(0), norm_im(0);
+  for (int attempt = 0; attempt < 8; ++attempt, count *= 2) {
+    re.setZero(count + 1);
+    im.setZero(count + 1);
+    re(count - 1) = Scalar(1);
+    for (Eigen::Index j = count - 1; j >= 1; --j) {
+      // y_(j-1) = (2 j / z) y_j + y_(j+1), complex, written out (no library complex product).
+      const Scalar f_re = 2 * Scalar(j) * inverse_re, f_im = 2 * Scalar(j) * inverse_im;
+      re(j - 1) = f_re * re(j) - f_im * im(j) + re(j + 1);
+      im(j - 1) = f_re * im(j) + f_im * re(j) + im(j + 1);
+      if (abs(re(j - 1)) + abs(im(j - 1)) > big) {  // rescale what is stored; the tail may underflow harmlessly
+        re.segment(j - 1, count + 2 - j) *= small;
+        im.segment(j - 1, count + 2 - j) *= small;
       }
     }
+    norm_re = re(0) / 2 + re.segment(1, count).sum();
+    norm_im = im(0) / 2 + im.segment(1, count).sum();
+    if ((abs(re(count - 1)) + abs(im(count - 1))) * 1000 <= eps * (abs(norm_re) + abs(norm_im))) break;
   }
+  const Vector& nu = moments.up_to(count + 1);
+  Scalar sum_re = re(0) * nu(0) / 2, sum_im = im(0) * nu(0) / 2;
+  for (Eigen::Index j = 1; j <= count; ++j) {
+    sum_re += re(j) * nu(j);
+    sum_im += im(j) * nu(j);
+  }
+  // Z = w / 2 sum' a_j nu_j, a_j = y_j / (sum' y_j).
+  const Scalar norm2 = norm_re * norm_re + norm_im * norm_im;
+  const Scalar integral_re = width / 2 * (sum_re * norm_re + sum_im * norm_im) / norm2;
+  const Scalar integral_im = width / 2 * (sum_im * norm_re - sum_re * norm_im) / norm2;
+  // Im e^(lambda h) = e^(-decay h) sin(damped h); Re = e^(-decay h) cos(damped h).
+  const Scalar deflection = integral_im / damped, rate = integral_re - decay * integral_im / damped;
   const OscillatorState<Scalar> free = free_motion(omega, zeta, start, width);
   return {free.deflection + gain * deflection, free.rate + gain * rate};
 }
 
-/// The most phase (omega times the piece's width) the quadrature integrates: 1e4 panels.
+/// The most phase (omega times the piece's width) the quadrature integrates: 1e4 Chebyshev moments.
 constexpr double kMaxQuadraturePhase = 2e4;
 
 /// One mode over one piece: the particular solution when its rounding is below `accuracy` (or, for accuracy 0,
@@ -166,18 +234,23 @@ constexpr double kMaxQuadraturePhase = 2e4;
 template <class Scalar>
 OscillatorState<Scalar> oscillator_step(const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& c, const Scalar& omega,
                                         const Scalar& zeta, const Scalar& gain, const OscillatorState<Scalar>& start,
-                                        const Scalar& width, const Scalar& accuracy, Scalar& unvouched) {
+                                        const Scalar& width, const Scalar& accuracy, Scalar& unvouched,
+                                        TorqueMoments<Scalar>* moments = nullptr) {
   using std::abs;
   using boost::math::isfinite;
   Scalar rounding;
-  const OscillatorState<Scalar> fast = particular_solution_step(c, omega, zeta, gain, start, width, rounding);
   // The quadrature's rounding: eps times |g| times the integral of |tau| |h| <= width sum |c_k| / omega.
   const Scalar quadrature_rounding =
       16 * std::numeric_limits<Scalar>::epsilon() * abs(gain) * width * c.cwiseAbs().sum() / omega;
+  // Where the quadrature can take over, the particular solution need not finish once it is known to lose.
+  const bool quadrature_possible = omega * width <= Scalar(kMaxQuadraturePhase);
+  const Scalar give_up = quadrature_possible ? std::max(accuracy, quadrature_rounding)
+                                             : std::numeric_limits<Scalar>::infinity();
+  const OscillatorState<Scalar> fast = particular_solution_step(c, omega, zeta, gain, start, width, rounding, give_up);
   const bool fast_is_finite = isfinite(fast.deflection) && isfinite(fast.rate);
   unvouched = Scalar(0);
   if (fast_is_finite && rounding <= std::max(accuracy, quadrature_rounding)) return fast;
-  if (omega * width <= Scalar(kMaxQuadraturePhase)) return quadrature_step(c, omega, zeta, gain, start, width);
+  if (quadrature_possible) return quadrature_step(c, omega, zeta, gain, start, width, moments);
   unvouched = fast_is_finite ? rounding : std::numeric_limits<Scalar>::infinity();
   return fast;
 }
@@ -220,12 +293,13 @@ ArmState<Scalar, Modes> piecewise_response(const ModalModel<Scalar, Modes>& mode
     const Scalar length = breakpoints[left + 1] - breakpoints[left];
     rigid_step(c, model.total_inertia(), length, state.angle, state.angle_rate);
     Scalar worst(0);
+    TorqueMoments<Scalar> moments(c);  // computed once a mode needs them, shared by the rest
     for (int i = 0; i < n; ++i) {
       const Scalar omega = model.frequencies()(i), gain = model.input_gains()(i);
       Scalar unvouched;
       const auto next = oscillator_step<Scalar>(c, omega, model.damping()(i), gain,
                                                 {state.deflection(i), state.deflection_rate(i)}, length, accuracy,
-                                                unvouched);
+                                                unvouched, &moments);
       state.deflection(i) = next.deflection;
       state.deflection_rate(i) = next.rate;
       if (unvouched > 0)

@@ -102,9 +102,9 @@ TEST_CASE("state-to-state to rest: the window of T for n_e = 1, 3, 6 and 10, by 
   // away. Bound: 1e-9 of the move in joint-angle units (the end check accepts 1e-6; measured below 4e-11). The final
   // state by the exact integration of the torque (torque_response.hpp); for T <= 1 s also, independently of it, by Duhamel's integral
   // (30-point Gauss panels of about a radian of the fastest mode). J theta'' = tau along the plan. n_e = 10 at 100 s
-  // plans in some 12 s (435 pieces of degree 255): measured for docs/state_to_state.md, not here.
+  // (435 pieces of degree 255) plans and is integrated in about 1 s.
   const std::pair<int, double> cases[] = {{1, 0.05}, {1, 100.0}, {3, 0.1}, {3, 100.0}, {6, 0.1},
-                                          {6, 100.0}, {10, 0.1}, {10, 3.0}};
+                                          {6, 100.0}, {10, 0.1}, {10, 3.0}, {10, 100.0}};
   for (const auto& [n, T] : cases) {
     INFO("n_e = " << n << ", T = " << T);
     const auto model = ModalModel<double>::from_arm(flexarm::paper_arm<double>(), n);
