@@ -1,6 +1,8 @@
 // The planners of Sect. III (rest-to-rest, state-to-state, bang-coast-bang) and the Plan they return, evaluated
 // in C++ over whole NumPy arrays with the GIL released. The library's templates are instantiated here, once.
+#include <optional>
 #include <string>
+#include <variant>
 
 #include "bindings.hpp"
 #include "flexarm/bang_coast_bang.hpp"
@@ -220,6 +222,31 @@ void bind_plan(py::module_& module) {
       "A transfer between two ArmStates in duration T [s] (Sect. III). To a rest state the initial state is\n"
       "carried by its free response (docs/state_to_state.md); to a moving one by eq. (10). Raises InvalidInput for a bad\n"
       "state, duration or degree; NumericalLimit when the plan misses either state by more than 1e-6 of the move.");
+
+  module.def(
+      "replan",
+      [](const Plan<double>& plan, double t_now, const State& measured_state,
+         const std::optional<std::variant<State, double>>& goal, std::optional<double> duration) {
+        const int n = plan.model().modes();
+        ReplanGoal<double> target;
+        if (goal) {
+          if (const auto* angle = std::get_if<double>(&*goal)) {
+            target.state = State::rest(*angle, n);
+          } else {
+            target.state = with_modes(std::get<State>(*goal), n);
+          }
+        }
+        target.duration = duration;
+        return replan(plan, t_now, with_modes(measured_state, n), target);
+      },
+      py::arg("plan"), py::arg("t_now"), py::arg("measured_state"), py::arg("goal") = py::none(),
+      py::arg("duration") = py::none(),
+      "replan(plan, t_now, measured_state, goal=None, duration=None) -> Plan\n\n"
+      "The plan from measured_state (an ArmState: the arm's state at time t_now of `plan`) to the goal at rest\n"
+      "(docs/state_to_state.md): an ArmState at rest or a final angle [rad], by default the old plan's final\n"
+      "angle, in `duration` [s] (default T - t_now). The new plan's time 0 is t_now; it is checked as every\n"
+      "Plan. Raises InvalidInput for t_now outside [0, T), a state of the wrong size or not finite, a goal not at\n"
+      "rest or a bad duration; NumericalLimit as plan_state_to_state().");
 
   module.def(
       "plan_bang_coast_bang",
