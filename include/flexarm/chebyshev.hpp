@@ -44,20 +44,37 @@ Eigen::Matrix<Scalar, Rows, Eigen::Dynamic> chebyshev_from_lobatto(
   // u_j = -cos(pi j / N), so T_k(u_j) = (-1)^k cos(pi j k / N): a table of cos(pi m / N), m mod 2N, serves all.
   Eigen::Matrix<Scalar, Eigen::Dynamic, 1> cosines(2 * n);
   for (Eigen::Index m = 0; m < 2 * n; ++m) cosines(m) = cos(pi * Scalar(m) / Scalar(n));
-  // The transform as one matrix product (values times the DCT-I matrix), which Eigen blocks and vectorises.
-  Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> transform(n + 1, n + 1);
+  // The transform as matrix products (values times the DCT-I matrix), which Eigen blocks and vectorises, folded by
+  // the symmetry cos(pi (N - j) k / N) = (-1)^k cos(pi j k / N): even k take v_j + v_(N-j), odd k v_j - v_(N-j),
+  // over j <= N / 2 (the middle node once): half the products.
+  using Table = Eigen::Matrix<Scalar, Rows, Eigen::Dynamic>;
+  using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  const Eigen::Index half = n / 2 + 1, even_count = n / 2 + 1, odd_count = (n + 1) / 2;
+  Table sums(values.rows(), half), differences(values.rows(), half);
+  for (Eigen::Index j = 0; j < half; ++j) {
+    if (2 * j == n) {
+      sums.col(j) = values.col(j);
+      differences.col(j).setZero();
+    } else {
+      sums.col(j) = values.col(j) + values.col(n - j);
+      differences.col(j) = values.col(j) - values.col(n - j);
+    }
+  }
+  Matrix even_transform(half, even_count), odd_transform(half, odd_count);
   const Scalar scale = Scalar(2) / Scalar(n);
   for (Eigen::Index k = 0; k <= n; ++k) {
     // the last Lobatto coefficient is halved, like c_0 (kept in Boost's c_0/2 form)
     const Scalar column_scale = (k % 2 == 1 ? -scale : scale) * (k == n ? Scalar(0.5) : Scalar(1));
+    Matrix& transform = k % 2 == 0 ? even_transform : odd_transform;
     Eigen::Index index = 0;  // j k mod 2N
-    for (Eigen::Index j = 0; j <= n; ++j) {
-      transform(j, k) = column_scale * cosines(index) * (j == 0 || j == n ? Scalar(0.5) : Scalar(1));
+    for (Eigen::Index j = 0; j < half; ++j) {
+      transform(j, k / 2) = column_scale * cosines(index) * (j == 0 ? Scalar(0.5) : Scalar(1));
       index += k;
       if (index >= 2 * n) index -= 2 * n;
     }
   }
-  coefficients.noalias() = values * transform;
+  const Table even = sums * even_transform, odd = differences * odd_transform;
+  for (Eigen::Index k = 0; k <= n; ++k) coefficients.col(k) = k % 2 == 0 ? even.col(k / 2) : odd.col(k / 2);
   return coefficients;
 }
 
