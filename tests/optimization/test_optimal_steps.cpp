@@ -49,7 +49,7 @@ TEST_CASE("steps family, minimum peak: the dense piecewise-constant LP's optimum
   const PiecewiseConstantOptimum dense = minimum_peak_piecewise_constant(paper_model(), move, 2000);
   WARN("steps minimum peak " << best.peak << " N m, dense LP " << dense.peak << " N m, rigid floor "
                              << best.rigid_floor << " N m");
-  // The same LP in two formulations: equal to CLP's tolerances; the brief's 0.3 % is far looser.
+  // The same LP in two formulations: equal to CLP's tolerances; the 0.3 % this family must meet is far looser.
   CHECK(best.peak == Approx(dense.peak).epsilon(1e-6));
   CHECK(best.peak <= 1.003 * dense.peak);
   CHECK(best.plan.pieces() == 2000);
@@ -131,7 +131,7 @@ TEST_CASE("steps family, robust: every mode within V over the whole band", "[opt
       CHECK(result.duration < 1.8);
       // The robust optimum for this controller: one period shorter, the lowest robust peak (a fresh LP, no cuts or
       // start carried over from the search, the same absolute tolerances) exceeds tau_max. So the time is within
-      // one period (0.3 % at 200 Hz) of the robust optimum, inside the brief's 1 %.
+      // one period (0.3 % at 200 Hz) of the robust optimum, inside the 1 % it must meet.
       const int steps = static_cast<int>(std::lround(result.duration * rate));
       MinimumPeakOptions shorter;
       shorter.torque_family = TorqueFamily::steps;
