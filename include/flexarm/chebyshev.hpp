@@ -16,6 +16,8 @@
 #include <limits>
 #include <vector>
 
+#include "flexarm/cosine_transform.hpp"
+
 namespace flexarm {
 namespace detail {
 
@@ -28,7 +30,8 @@ Scalar lobatto_node(int j, int n) {
 }
 
 /// Rows of `values` are quantities sampled at the Lobatto nodes (columns j = 0..N, u_j = 2 x_j - 1).
-/// Returns the coefficients in the same layout (column k multiplies T_k), by the discrete cosine transform (DCT-I).
+/// Returns the coefficients in the same layout (column k multiplies T_k), by the discrete cosine transform (DCT-I):
+/// an FFT where that is cheaper (cosine_transform.hpp), else a matrix product.
 template <class Scalar, int Rows>
 Eigen::Matrix<Scalar, Rows, Eigen::Dynamic> chebyshev_from_lobatto(
     const Eigen::Matrix<Scalar, Rows, Eigen::Dynamic>& values) {
@@ -39,6 +42,12 @@ Eigen::Matrix<Scalar, Rows, Eigen::Dynamic> chebyshev_from_lobatto(
   if (n == 0) {
     coefficients.col(0) = 2 * values.col(0);
     return coefficients;
+  }
+  if constexpr (has_fft<Scalar>) {
+    if (transform_by_fft<Scalar>(n)) {
+      chebyshev_from_lobatto_by_fft<Scalar>(values, coefficients);
+      return coefficients;
+    }
   }
   const Scalar pi = boost::math::constants::pi<Scalar>();
   // u_j = -cos(pi j / N), so T_k(u_j) = (-1)^k cos(pi j k / N): a table of cos(pi m / N), m mod 2N, serves all.
@@ -130,8 +139,8 @@ Eigen::Index significant_size(const Scalar* c, Eigen::Index size) {
 
 /// max |f| over `pieces` Chebyshev series of one degree, stored one after the other (degree + 1 coefficients a
 /// piece) in `values`, given their derivatives (`rates`, any positive multiple: only their zeros count): the piece
-/// ends, and every zero of f' bracketed on a grid finer than its zero spacing (f' summed there without the tail of
-/// its series below eps of its coefficients: that moves only signs of f' within rounding of zero). A bracket is
+/// ends, and every zero of f' bracketed on a grid finer than its zero spacing (f' there by the FFT, or summed without
+/// the tail of its series below eps of its coefficients: either moves only signs of f' within rounding of zero). A bracket is
 /// refined only if its extremum could beat the largest value of f at the brackets' ends and neighbours: the grid is
 /// 8 times finer than the zeros of f', so f' is close to linear across a bracket and its neighbours, and f rises
 /// inside by less than it changes over the steepest of these three intervals; twice that is the margin.
@@ -142,7 +151,7 @@ Scalar max_abs_chebyshev(const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& values,
   using std::cos;
   using std::sin;
   const Eigen::Index width = degree + 1;
-  const int intervals = 8 * degree + 64;
+  const int intervals = has_fft<Scalar> ? smooth_size(8 * degree + 64) : 8 * degree + 64;
   // Chebyshev-spaced grid: extrema crowd towards the ends like the polynomial's oscillations. u_k = -cos(pi k / K)
   // by rotation (a sampling grid: its few-ulp drift over K steps moves no value, only where it is taken).
   std::vector<Scalar> grid(static_cast<std::size_t>(intervals) + 1);
@@ -172,7 +181,11 @@ Scalar max_abs_chebyshev(const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& values,
     };
     peak = std::max({peak, abs(value_at(Scalar(-1))), abs(value_at(Scalar(1)))});
     if (std::all_of(rate_table, rate_table + width, [](const Scalar& c) { return c == 0; })) continue;  // a step
-    clenshaw_on_grid(rate_table, significant_size(rate_table, width), grid, rate_grid);
+    if constexpr (has_fft<Scalar>) {
+      chebyshev_values_on_grid(rate_table, width, intervals, rate_grid);
+    } else {
+      clenshaw_on_grid(rate_table, significant_size(rate_table, width), grid, rate_grid);
+    }
     brackets.clear();
     indices.clear();
     for (std::size_t k = 1; k <= last; ++k) {

@@ -249,15 +249,16 @@ class Plan {
       for (Eigen::Index k = a.size() - 1; k >= 0; --k) sum += a(k) * derivatives(k + shift);
       return sum;
     };
-    OperatorSamples<Scalar> samples;
-    samples.without.resize(n, 3);
-    auto sample_at = [&](int piece, const Scalar& x) {
-      if (profile.operator_samples) return profile.operator_samples(piece, x, samples);
+    using Operators = OperatorRows;
+    auto sample_at = [&](int piece, const Scalar& x, auto column) {  // the operators at x from y_d's derivatives
       profile.derivatives(piece, x, derivatives);
-      samples.output << derivatives(0), derivatives(1);
-      for (int k = 0; k < 4; ++k) samples.full(k) = apply(full, k);
-      for (int i = 0; i < n; ++i)
-        for (int k = 0; k < 3; ++k) samples.without(i, k) = apply(without[static_cast<std::size_t>(i)], k + 2);
+      column(Operators::output(0)) = derivatives(0);
+      column(Operators::output(1)) = derivatives(1);
+      for (int k = 0; k < 4; ++k) column(Operators::full(k)) = apply(full, k);
+      for (int i = 0; i < n; ++i) {
+        const auto& operator_i = without[static_cast<std::size_t>(i)];
+        for (int k = 0; k < 3; ++k) column(Operators::without(i, k)) = apply(operator_i, k + 2);
+      }
     };
 
     const int nodes = degree_;
@@ -267,24 +268,29 @@ class Plan {
     breakpoints_.back() = T;
     coefficients_.resize(7 + 3 * n, piece_count * (nodes + 1));
     Eigen::Matrix<Scalar, kQuantities, Eigen::Dynamic> values(7 + 3 * n, nodes + 1);
+    typename ProfileShape<Scalar>::Table table(Operators::count(n), nodes + 1);
+    typename ProfileShape<Scalar>::Row points(nodes + 1);
     for (int piece = 0; piece < piece_count; ++piece) {
       const Scalar left = profile.breakpoints[static_cast<std::size_t>(piece)];
       const Scalar width = profile.breakpoints[static_cast<std::size_t>(piece) + 1] - left;
-      for (int j = 0; j <= nodes; ++j) {
-        sample_at(piece, left + width * detail::lobatto_node<Scalar>(j, nodes));
-        auto column = values.col(j);
-        column(Rows::torque()) = J / (T * T) * samples.full(2);
-        column(Rows::torque_rate(n)) = J / (T * T * T) * samples.full(3);
-        column(Rows::output()) = samples.output(0);
-        column(Rows::output_rate(n)) = samples.output(1) / T;
-        column(Rows::angle()) = samples.full(0);
-        column(Rows::angle_rate(n)) = samples.full(1) / T;
-        column(Rows::angle_acceleration()) = samples.full(2) / (T * T);
-        for (int i = 0; i < n; ++i) {
-          column(Rows::deflection(i)) = deflection_scale(i) * samples.without(i, 0);
-          column(Rows::deflection_rate(n, i)) = deflection_scale(i) * samples.without(i, 1) / T;
-          column(Rows::deflection_acceleration(n, i)) = deflection_scale(i) * samples.without(i, 2) / (T * T);
-        }
+      for (int j = 0; j <= nodes; ++j) points(j) = left + width * detail::lobatto_node<Scalar>(j, nodes);
+      if (profile.operator_table) {
+        profile.operator_table(piece, points, table);
+      } else {
+        for (int j = 0; j <= nodes; ++j) sample_at(piece, points(j), table.col(j));
+      }
+      values.row(Rows::torque()) = J / (T * T) * table.row(Operators::full(2));
+      values.row(Rows::torque_rate(n)) = J / (T * T * T) * table.row(Operators::full(3));
+      values.row(Rows::output()) = table.row(Operators::output(0));
+      values.row(Rows::output_rate(n)) = table.row(Operators::output(1)) / T;
+      values.row(Rows::angle()) = table.row(Operators::full(0));
+      values.row(Rows::angle_rate(n)) = table.row(Operators::full(1)) / T;
+      values.row(Rows::angle_acceleration()) = table.row(Operators::full(2)) / (T * T);
+      for (int i = 0; i < n; ++i) {
+        values.row(Rows::deflection(i)) = deflection_scale(i) * table.row(Operators::without(i, 0));
+        values.row(Rows::deflection_rate(n, i)) = deflection_scale(i) * table.row(Operators::without(i, 1)) / T;
+        values.row(Rows::deflection_acceleration(n, i)) =
+            deflection_scale(i) * table.row(Operators::without(i, 2)) / (T * T);
       }
       coefficients_.middleCols(piece * (nodes + 1), nodes + 1) =
           detail::chebyshev_from_lobatto<Scalar, kQuantities>(values);

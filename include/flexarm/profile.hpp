@@ -41,14 +41,15 @@ constexpr int kMaxCoefficients = 256;
 /// Run-time sized plans keep their per-sample values on the stack: at most this many modes.
 constexpr int kMaxDynamicModes = 64;
 
-/// The inversion's operators (operator_polynomial.hpp, polynomials in z = d/dx) applied to y_d at one point:
-/// what Plan tabulates every quantity from. With A = prod_j f_j^m and A_i = A / f_i:
-/// output(k) = y_d^(k), k = 0, 1; full(k) = [z^k A] y_d, k = 0..3; without(i, k) = [z^(k+2) A_i] y_d, k = 0..2.
-template <class Scalar = double>
-struct OperatorSamples {
-  Eigen::Matrix<Scalar, 2, 1> output;
-  Eigen::Matrix<Scalar, 4, 1> full;
-  Eigen::Matrix<Scalar, Eigen::Dynamic, 3> without;
+/// The rows of an operator table: the inversion's operators (operator_polynomial.hpp, polynomials in z = d/dx)
+/// applied to y_d, one row an operator and one column a point; what Plan tabulates every quantity from. With
+/// A = prod_j f_j^m and A_i = A / f_i: output(k) = y_d^(k), k = 0, 1; full(k) = [z^k A] y_d, k = 0..3;
+/// without(i, k) = [z^(k+2) A_i] y_d, k = 0..2.
+struct OperatorRows {
+  static constexpr int output(int k) noexcept { return k; }
+  static constexpr int full(int k) noexcept { return 2 + k; }
+  static constexpr int without(int i, int k) noexcept { return 6 + 3 * i + k; }
+  static constexpr int count(int modes) noexcept { return 6 + 3 * modes; }
 };
 
 /// A design-output profile as the Plan consumes it: polynomial pieces of one degree on x = t / T in [0, 1].
@@ -63,9 +64,12 @@ struct ProfileShape {
   /// evaluator skips the Chebyshev coefficients that vanish (half of them).
   bool symmetric = false;
   std::function<void(int piece, const Scalar& x, Vector& derivatives)> derivatives;
+  using Row = Eigen::Matrix<Scalar, 1, Eigen::Dynamic>;
+  using Table = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
   /// Instead of `derivatives`, for a profile that applies the inversion's operators itself (a free response in
-  /// y_d, state_to_state_profile.hpp): fills the operators applied to y_d at x (see OperatorSamples).
-  std::function<void(int piece, const Scalar& x, OperatorSamples<Scalar>& samples)> operator_samples;
+  /// y_d, state_to_state_profile.hpp): fills table(r, j), sized OperatorRows::count(n_e) by x.size(), with
+  /// operator r (OperatorRows) applied to y_d at x(j), for all of a piece's points at once.
+  std::function<void(int piece, const Row& x, Table& table)> operator_table;
 };
 
 namespace detail {

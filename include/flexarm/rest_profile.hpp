@@ -61,38 +61,53 @@ class RestProfile {
                               policies::make_policy(policies::promote_double<false>()));
   }
 
-  /// s^(k)(x), k = 0 .. out.size() - 1, at once: as derivative() term by term, with the factorials and the powers of
-  /// x (1 - x) carried along (each a product of at most r + 1 factors: at most (r + 1) eps more rounding), and s
-  /// by step().
-  void derivatives(const Scalar& x, Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& out) const {
-    using std::pow;
+  /// s^(k)(x_j) into out(k, j), k = 0 .. out.rows() - 1, at every point x_j in [0, 1] at once, and 1 - s(x_j) into
+  /// `complement`: the formulas of derivative(), with the Jacobi polynomials' three-term recurrence (DLMF 18.9.1
+  /// with alpha = beta) run over all points together and the powers of x (1 - x) carried along (each a product of
+  /// at most r + 1 factors: at most (r + 1) eps more rounding). s and 1 - s come from one step() each: the one
+  /// below 1/2 directly, the other as 1 minus it, without cancellation.
+  template <class Points, class Table, class Complement>
+  void derivatives(const Points& x, Table& out, Complement& complement) const {
+    using Row = Eigen::Array<Scalar, 1, Eigen::Dynamic>;
     const int r = half_order_;
-    const Eigen::Index count = out.size();
+    const Eigen::Index count = out.rows(), size = x.size();
     if (count == 0) return;
-    out(0) = step(x);
-    const Scalar t = 2 * x - 1, product = x * (1 - x);
-    // (x (1 - x))^(r - j) for the j <= r asked for: the lowest power by pow, the others by multiplying up.
-    const int last_low = std::min<int>(r, static_cast<int>(count) - 2);
-    Eigen::Matrix<Scalar, Eigen::Dynamic, 1> powers(std::max(last_low + 1, 0));
-    if (last_low >= 0) {
-      powers(last_low) = pow(product, Scalar(r - last_low));
-      for (int j = last_low - 1; j >= 0; --j) powers(j) = powers(j + 1) * product;
+    for (Eigen::Index j = 0; j < size; ++j) {
+      const bool low = x(j) <= Scalar(0.5);
+      const Scalar small = step(low ? Scalar(x(j)) : Scalar(1 - x(j)));
+      out(0, j) = low ? small : 1 - small;
+      complement(j) = low ? 1 - small : small;
     }
-    Scalar j_factorial(1);
-    for (Eigen::Index k = 1; k < count; ++k) {
-      const int j = static_cast<int>(k) - 1;
-      if (j >= 1) j_factorial *= Scalar(j);
+    const Row t = 2 * x.array() - 1, product = x.array() * (1 - x.array());
+    // (x (1 - x))^(r - j), from j = last_low (the lowest power asked for) down, multiplied up as j falls.
+    const int last_low = std::min<int>(r, static_cast<int>(count) - 2);
+    Row power = Row::Ones(size);
+    for (int k = 0; k < r - last_low; ++k) power *= product;
+    Row jacobi(size), previous(size), next(size);
+    for (int j = static_cast<int>(count) - 2; j >= 0; --j) {
+      auto row = out.row(j + 1);
       if (j > 2 * r) {
-        out(k) = Scalar(0);
-      } else if (j <= r) {
-        const auto alpha = static_cast<Scalar>(r - j);
-        const Scalar sign = (j % 2 == 0) ? Scalar(1) : Scalar(-1);
-        out(k) = scale_ * sign * j_factorial * powers(j) *
-                 boost::math::jacobi(static_cast<unsigned>(j), alpha, alpha, t);
+        row.setZero();
+        continue;
+      }
+      // d^j/dx^j [x^r (1-x)^r] by Rodrigues' formula (see the file comment): P_n^(a, a)(t) with n, a as below.
+      const int degree = j <= r ? j : 2 * r - j;
+      const Scalar alpha(j <= r ? r - j : j - r);
+      previous.setOnes();
+      jacobi = degree == 0 ? previous : Row((alpha + 1) * t);
+      for (int k = 2; k <= degree; ++k) {
+        const Scalar kk(k), sum = kk + alpha;
+        next = ((sum * (2 * sum - 1)) * t * jacobi - ((sum - 1) * sum) * previous) / (kk * (kk + 2 * alpha));
+        previous = jacobi;
+        jacobi = next;
+      }
+      const bool negative = j <= r ? j % 2 == 1 : r % 2 == 1;
+      const Scalar factor = (negative ? -scale_ : scale_) * boost::math::factorial<Scalar>(static_cast<unsigned>(j));
+      if (j <= r) {
+        if (j < last_low) power *= product;  // now (x (1 - x))^(r - j)
+        row = (factor * power * jacobi).matrix();
       } else {
-        const auto alpha = static_cast<Scalar>(j - r);
-        const Scalar sign = (r % 2 == 0) ? Scalar(1) : Scalar(-1);
-        out(k) = scale_ * sign * j_factorial * boost::math::jacobi(static_cast<unsigned>(2 * r - j), alpha, alpha, t);
+        row = (factor * jacobi).matrix();
       }
     }
   }

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "flexarm/arm_state.hpp"
+#include "flexarm/cosine_transform.hpp"
 #include "flexarm/design_output.hpp"
 #include "flexarm/end_check.hpp"
 #include "flexarm/hermite_profile.hpp"
@@ -95,7 +96,8 @@ Plan<Scalar, Modes> plan_state_to_state(const ModalModel<Scalar, Modes>& model,
                                                                              duration, half_order);
     const double phase = static_cast<double>(profile->fastest_phase());
     const int base = degree + 1 + detail::kResolutionMargin;
-    int table_degree = base + static_cast<int>(std::ceil(phase / 2));
+    // One piece takes the next degree whose Chebyshev transform is an FFT (cosine_transform.hpp).
+    int table_degree = detail::smooth_size(base + static_cast<int>(std::ceil(phase / 2)));
     int pieces = 1;
     if (table_degree >= kMaxCoefficients) {
       table_degree = kMaxCoefficients - 1;
@@ -108,7 +110,8 @@ Plan<Scalar, Modes> plan_state_to_state(const ModalModel<Scalar, Modes>& model,
     shape.degree = table_degree;
     shape.breakpoints.resize(static_cast<std::size_t>(pieces) + 1);
     for (int p = 0; p <= pieces; ++p) shape.breakpoints[static_cast<std::size_t>(p)] = Scalar(p) / Scalar(pieces);
-    shape.operator_samples = [profile](int, const Scalar& x, OperatorSamples<Scalar>& out) { profile->sample(x, out); };
+    shape.operator_table = [profile](int, const typename ProfileShape<Scalar>::Row& x,
+                                     typename ProfileShape<Scalar>::Table& out) { profile->sample(x, out); };
     return Plan<Scalar, Modes>(model, duration, shape, 1, initial, final_state);
   }
 

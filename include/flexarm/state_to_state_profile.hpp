@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <vector>
@@ -62,43 +63,64 @@ class FreeResponseProfile {
       points[index + 1] = exponents_[index];
       if (amplitudes_[index] != Complex(0)) fastest_ = std::max(fastest_, Scalar(omega * duration));
     }
-    // Taylor coefficients of each operator (OperatorSamples order) at 0 (the rigid part) and at each mu_q.
+    // Taylor coefficients of each operator (OperatorRows) at 0 (the rigid part) and at each mu_q, stored as real
+    // matrices (operators by terms j < length - 1) so that sample() is a few matrix products: the rigid part's
+    // value (step and blend) and slope terms, then each mode's real and imaginary parts.
     const int length = 2 * n + 5;  // degree of z^4 A_i (2 n + 2) and z^3 A (2 n + 3), plus one for the slope
-    std::vector<std::vector<ComplexVector>> taylor(points.size());
-    for (std::size_t p = 0; p < points.size(); ++p) {
-      const int own = static_cast<int>(p) - 1;  // the mode whose factor vanishes at this point (-1: none)
-      for (int op = 0; op < operator_count(); ++op) {
-        const auto [shift, skipped, factors] = describe(op);
-        ComplexVector series(static_cast<std::size_t>(length), Complex(0));
-        series[0] = Complex(1);
-        for (int k = 0; k < shift; ++k) multiply(series, points[p], Complex(1), Complex(0));
-        for (int j = 0; factors && j < n; ++j) {
-          if (j == skipped) continue;
-          const Scalar Lambda = model.frequencies()(j) * duration;
-          const Complex linear(Scalar(2 * model.damping()(j) / Lambda)), quadratic(Scalar(1 / (Lambda * Lambda)));
-          const Complex& z = points[p];
-          // f_j(z + h) = f_j(z) + f_j'(z) h + h^2 / Lambda_j^2; f_q(mu_q) = 0 exactly at mode q's own root.
-          const Complex value = j == own ? Complex(0) : Complex(1) + z * linear + z * z * quadratic;
-          multiply(series, value, linear + Complex(2) * z * quadratic, quadratic);
-        }
-        taylor[p].push_back(series);
-      }
-    }
-    // The same as real matrices (operators by terms j < length - 1), so that sample() is a few matrix-vector
-    // products: the rigid part's value (step and blend) and slope terms, then each mode's real and imaginary parts.
     const int ops = operator_count(), terms = length - 1;
     rigid_value_.resize(ops, terms);
     weights_.resize(ops * (1 + 2 * n), terms);
-    for (int op = 0; op < ops; ++op) {
-      const ComplexVector& at_zero = taylor[0][static_cast<std::size_t>(op)];
+    auto store = [&](std::size_t point, int op, const ComplexVector& series) {
       for (int j = 0; j < terms; ++j) {
         const auto index = static_cast<std::size_t>(j);
-        rigid_value_(op, j) = at_zero[index].real();
-        weights_(op, j) = Scalar(j + 1) * at_zero[index + 1].real();
-        for (int q = 0; q < n; ++q) {
-          const Complex& term = taylor[static_cast<std::size_t>(q) + 1][static_cast<std::size_t>(op)][index];
-          weights_(ops * (1 + 2 * q) + op, j) = term.real();
-          weights_(ops * (2 + 2 * q) + op, j) = term.imag();
+        if (point == 0) {
+          rigid_value_(op, j) = series[index].real();
+          weights_(op, j) = Scalar(j + 1) * series[index + 1].real();
+        } else {
+          const int q = static_cast<int>(point) - 1;
+          weights_(ops * (1 + 2 * q) + op, j) = series[index].real();
+          weights_(ops * (2 + 2 * q) + op, j) = series[index].imag();
+        }
+      }
+    };
+    const ComplexVector unit = [length] {
+      ComplexVector one(static_cast<std::size_t>(length), Complex(0));
+      one[0] = Complex(1);
+      return one;
+    }();
+    std::vector<ComplexVector> without(static_cast<std::size_t>(n));
+    for (std::size_t p = 0; p < points.size(); ++p) {
+      const Complex& z = points[p];
+      const int own = static_cast<int>(p) - 1;  // the mode whose factor vanishes at this point (-1: none)
+      // A_i = prod_(j != i) f_j(z + h), each factor f_j(z + h) = f_j(z) + f_j'(z) h + h^2 / Lambda_j^2, with
+      // f_q(mu_q) = 0 exactly at mode q's own root; then A = A_0 f_0.
+      std::fill(without.begin(), without.end(), unit);
+      std::array<Complex, 3> first{};  // f_0's coefficients
+      for (int j = 0; j < n; ++j) {
+        const Scalar Lambda = model.frequencies()(j) * duration;
+        const Complex linear(Scalar(2 * model.damping()(j) / Lambda)), quadratic(Scalar(1 / (Lambda * Lambda)));
+        const Complex value = j == own ? Complex(0) : Complex(1) + product(z, linear + product(z, quadratic));
+        const Complex slope = linear + Complex(2) * product(z, quadratic);
+        if (j == 0) first = {value, slope, quadratic};
+        for (int i = 0; i < n; ++i)
+          if (i != j) multiply(without[static_cast<std::size_t>(i)], value, slope, quadratic);
+      }
+      ComplexVector full = n == 0 ? unit : without[0];
+      if (n > 0) multiply(full, first[0], first[1], first[2]);
+      ComplexVector series = unit;  // (z + h)^k
+      store(p, OperatorRows::output(0), series);
+      multiply(series, z, Complex(1), Complex(0));
+      store(p, OperatorRows::output(1), series);
+      series = full;  // (z + h)^k A
+      for (int k = 0; k < 4; ++k) {
+        if (k > 0) multiply(series, z, Complex(1), Complex(0));
+        store(p, OperatorRows::full(k), series);
+      }
+      for (int i = 0; i < n; ++i) {  // (z + h)^(k + 2) A_i
+        series = without[static_cast<std::size_t>(i)];
+        for (int k = 0; k < 4; ++k) {
+          multiply(series, z, Complex(1), Complex(0));
+          if (k >= 1) store(p, OperatorRows::without(i, k - 1), series);
         }
       }
     }
@@ -107,60 +129,57 @@ class FreeResponseProfile {
   /// max omega_q T over the modes the initial state excites: the phase a piece of the table must resolve.
   Scalar fastest_phase() const noexcept { return fastest_; }
 
-  /// The operators applied to y_d at x in [0, 1].
-  void sample(const Scalar& x, OperatorSamples<Scalar>& out) const {
+  /// The operators applied to y_d at every point x(j) in [0, 1]: out(r, j) with r as OperatorRows.
+  template <class Points, class Table>
+  void sample(const Points& x, Table& out) const {
     using std::cos;
     using std::exp;
     using std::sin;
-    using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+    using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+    using Row = Eigen::Array<Scalar, 1, Eigen::Dynamic>;
     const int length = 2 * modes_ + 5, ops = operator_count();
-    Vector step(length);
-    shape_.derivatives(x, step);
-    Vector blend = -step.head(length - 1);
-    blend(0) = shape_.step(1 - x);  // 1 - s(x) = s(1 - x), without cancellation near x = 1
-    const Scalar rigid = rigid_offset_ + rigid_slope_ * x;
+    const Eigen::Index size = x.size();
+    Matrix step(length, size);
+    Row complement(size);
+    shape_.derivatives(x, step, complement);
+    Matrix blend = -step.topRows(length - 1);
+    blend.row(0) = complement.matrix();  // 1 - s(x) = s(1 - x), without cancellation near x = 1
+    const Row rigid = rigid_offset_ + rigid_slope_ * x.array();
     // L[s y_f + w (rho0 + rho1 x)] + sum_q Re(L[w b_q e^(mu_q x)]), each by Leibniz' rule (see the file comment).
-    const Vector blended = weights_ * blend;
-    Vector value = rigid_value_ * (final_output_ * step.head(length - 1) + rigid * blend) +
-                   rigid_slope_ * blended.head(ops);
+    const Matrix blended = weights_ * blend;
+    const Matrix rigid_part =
+        final_output_ * step.topRows(length - 1) + (blend.array().rowwise() * rigid).matrix();
+    out.noalias() = rigid_value_ * rigid_part;
+    out += rigid_slope_ * blended.topRows(ops);
+    Row real(size), imaginary(size);
     for (int q = 0; q < modes_; ++q) {
       const auto index = static_cast<std::size_t>(q);
-      const Scalar phase = exponents_[index].imag() * x;
-      const Scalar decay = exp(exponents_[index].real() * x);
-      const Complex oscillation = amplitudes_[index] * Complex(Scalar(decay * cos(phase)), Scalar(decay * sin(phase)));
-      value += oscillation.real() * blended.segment(ops * (1 + 2 * q), ops) -
-               oscillation.imag() * blended.segment(ops * (2 + 2 * q), ops);
-    }
-    for (int op = 0; op < ops; ++op) {
-      if (op < 2) {
-        out.output(op) = value(op);
-      } else if (op < 6) {
-        out.full(op - 2) = value(op);
-      } else {
-        out.without((op - 6) / 3, (op - 6) % 3) = value(op);
+      for (Eigen::Index j = 0; j < size; ++j) {
+        const Scalar phase = exponents_[index].imag() * x(j);
+        const Scalar decay = exp(exponents_[index].real() * x(j));
+        const Complex oscillation =
+            product(amplitudes_[index], Complex(Scalar(decay * cos(phase)), Scalar(decay * sin(phase))));
+        real(j) = oscillation.real();
+        imaginary(j) = oscillation.imag();
       }
+      out.array() += blended.middleRows(ops * (1 + 2 * q), ops).array().rowwise() * real -
+                     blended.middleRows(ops * (2 + 2 * q), ops).array().rowwise() * imaginary;
     }
   }
 
  private:
-  struct Operator {
-    int shift;    // the power of z
-    int skipped;  // the mode factor left out (-1: none)
-    bool factors; // whether the mode factors enter at all
-  };
-  int operator_count() const noexcept { return 6 + 3 * modes_; }
-  static Operator describe(int op) {
-    if (op < 2) return {op, -1, false};
-    if (op < 6) return {op - 2, -1, true};
-    return {(op - 6) % 3 + 2, (op - 6) / 3, true};
+  int operator_count() const noexcept { return OperatorRows::count(modes_); }
+  /// a b, written out: std::complex's product checks for infinities and NaNs, at several times the cost.
+  static Complex product(const Complex& a, const Complex& b) {
+    return Complex(Scalar(a.real() * b.real() - a.imag() * b.imag()), Scalar(a.real() * b.imag() + a.imag() * b.real()));
   }
 
   /// series <- series * (c0 + c1 h + c2 h^2), truncated to its length.
   static void multiply(ComplexVector& series, const Complex& c0, const Complex& c1, const Complex& c2) {
     for (std::size_t k = series.size(); k-- > 0;) {
-      Complex term = c0 * series[k];
-      if (k >= 1) term += c1 * series[k - 1];
-      if (k >= 2) term += c2 * series[k - 2];
+      Complex term = product(c0, series[k]);
+      if (k >= 1) term += product(c1, series[k - 1]);
+      if (k >= 2) term += product(c2, series[k - 2]);
       series[k] = term;
     }
   }

@@ -191,12 +191,12 @@ TEST_CASE("multi-piece, state-to-state and damped plans fill general (not parity
     initial.deflection << 1e-3, -2e-4, 1e-5;
     const auto plan = flexarm::plan_state_to_state(paper_model(), initial,
                                                    flexarm::ArmState<double>::rest(kQuarterTurn, 3), 2.0);
-    // One piece of degree 19 + 25 + omega_3 T / 2 = 188 (state_to_state.hpp).
-    REQUIRE(plan.degree() == 188);
-    static Table<double, 3, 1, 189> table{};
+    // One piece of degree 19 + 25 + omega_3 T / 2 = 188, to 192 = 2^6 3 (state_to_state.hpp).
+    REQUIRE(plan.degree() == 192);
+    static Table<double, 3, 1, 193> table{};
     flexarm::embedded::fill_plan_table(plan, table);
     CHECK_FALSE(table.parity_split);
-    // 189 terms summed by Clenshaw in another order than the Plan's (measured 1.1e-13): 1e-12 of each scale.
+    // 193 terms summed by Clenshaw in another order than the Plan's (measured 1.1e-13): 1e-12 of each scale.
     require_all_below(relative_errors(plan, table), 1e-12);
   }
   SECTION("damped modes") {

@@ -111,8 +111,9 @@ TEST_CASE("replan_into_table: the replanned move through a fixed-capacity plan t
   const auto model = paper_model();
   const auto plan = flexarm::plan_rest_to_rest(model, flexarm::RestToRest<double>{0, kQuarterTurn, 2});
   const auto measured = knocked_state(plan, 0.8);
-  // Remaining 1.2 s: 4 n_e + 33 + omega_3 1.2 / 2 = 132 coefficients in one piece (embedded/replan_table.hpp).
-  using Table = flexarm::embedded::PlanTable<double, 3, 1, 132>;
+  // Remaining 1.2 s: 4 n_e + 32 + omega_3 1.2 / 2 = 131, to 135 = 3^3 5 (embedded/replan_table.hpp): 136
+  // coefficients in one piece.
+  using Table = flexarm::embedded::PlanTable<double, 3, 1, 136>;
   static Table table{};  // static: 25 kB a consumer would keep in its own storage, not on a stack
   flexarm::embedded::replan_into_table(plan, 0.8, measured, table);
   const auto next = flexarm::replan(plan, 0.8, measured);

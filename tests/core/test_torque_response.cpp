@@ -1,10 +1,11 @@
 // The exact response of the modal model to a plan's torque (torque_response.hpp), the planners' final check:
 // against closed forms, against the tests' own Duhamel quadrature in long double, its two methods against each
-// other, and the plan's own states.
+// other, and the plan's own states; and the Chebyshev transforms and step derivatives the tables are built from.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <flexarm/bang_coast_bang.hpp>
+#include <flexarm/cosine_transform.hpp>
 #include <flexarm/flexarm.hpp>
 #include <flexarm/planner.hpp>
 
@@ -154,4 +155,68 @@ TEST_CASE("response_to_torque validates the initial state", "[torque_response]")
   const auto plan = flexarm::plan_rest_to_rest(paper_model(), flexarm::RestToRest<double>{0, 1.0, 2.0});
   CHECK_THROWS_AS(plan.response_to_torque(ArmState<double>::rest(0, 2)), flexarm::InvalidInput);
   CHECK_THROWS_WITH(plan.response_to_torque(ArmState<double>::rest(NAN, 3)), Catch::Contains("initial.angle"));
+}
+
+TEST_CASE("the DCT-I by FFT equals the cosine sums, both ways", "[chebyshev]") {
+  // Independent reference: the sums written out in long double. Bound 1e-14 of sum |.|: the FFT's rounding is a few
+  // eps log2 N of it (measured 1e-18 of sum |v| for the coefficients, 6e-17 of sum |c| for the grid values).
+  CHECK(flexarm::detail::smooth_size(131) == 135);
+  CHECK(flexarm::detail::smooth_size(97) == 100);
+  CHECK(flexarm::detail::smooth_size(1024) == 1024);
+  const int n = 120;
+  REQUIRE(flexarm::detail::transform_by_fft<double>(n));
+  Eigen::MatrixXd values = Eigen::MatrixXd::Random(4, n + 1);
+  values.row(3) *= 1e6;
+  const Eigen::MatrixXd coefficients = flexarm::detail::chebyshev_from_lobatto<double, Eigen::Dynamic>(values);
+  const long double pi = 3.141592653589793238462643383279502884L;
+  for (Eigen::Index row = 0; row < values.rows(); ++row) {
+    const double scale = values.row(row).cwiseAbs().sum();
+    for (int k = 0; k <= n; ++k) {
+      long double sum = 0;  // c_k = 2 / N sum'' v_j T_k(u_j), u_j = -cos(pi j / N)
+      for (int j = 0; j <= n; ++j) {
+        const long double term = values(row, j) * std::cos(pi * k * j / n) * (k % 2 == 0 ? 1 : -1);
+        sum += j == 0 || j == n ? term / 2 : term;
+      }
+      const long double expected = 2 * sum / n / (k == n ? 2 : 1);
+      CHECK(std::abs(coefficients(row, k) - static_cast<double>(expected)) <= 1e-14 * scale);
+    }
+  }
+  // Back: the series at the K + 1 points -cos(pi m / K) of a finer grid, against Clenshaw's recurrence.
+  const int intervals = flexarm::detail::smooth_size(8 * n + 64);
+  const Eigen::VectorXd c = coefficients.row(3).transpose();
+  std::vector<double> on_grid;
+  flexarm::detail::chebyshev_values_on_grid(c.data(), c.size(), intervals, on_grid);
+  REQUIRE(on_grid.size() == static_cast<std::size_t>(intervals) + 1);
+  const Eigen::Matrix<long double, Eigen::Dynamic, 1> wide = c.cast<long double>();
+  for (int m = 0; m <= intervals; m += 7) {
+    const long double u = -std::cos(pi * m / intervals);
+    const long double expected = boost::math::chebyshev_clenshaw_recurrence(wide.data(), wide.size(), u);
+    CHECK(std::abs(on_grid[static_cast<std::size_t>(m)] - static_cast<double>(expected)) <= 1e-14 * c.cwiseAbs().sum());
+  }
+}
+
+TEST_CASE("the step's derivatives at all nodes at once equal derivative() in long double", "[chebyshev]") {
+  // RestProfile::derivatives runs the Jacobi recurrence over all points together; derivative() takes Boost's
+  // jacobi() point by point. Bound 1e-13 of each order's largest value (measured up to 1.7e-14 at order 24, r = 23).
+  for (const int r : {9, 23}) {
+    const int count = r + 2, n = 160;
+    const flexarm::RestProfile<double> shape(r);
+    const flexarm::RestProfile<long double> reference(r);
+    Eigen::Matrix<double, 1, Eigen::Dynamic> x(n + 1);
+    for (int j = 0; j <= n; ++j) x(j) = flexarm::detail::lobatto_node<double>(j, n);
+    Eigen::MatrixXd table(count, n + 1);
+    Eigen::Array<double, 1, Eigen::Dynamic> complement(n + 1);
+    shape.derivatives(x, table, complement);
+    for (int k = 0; k < count; ++k) {
+      INFO("r = " << r << ", order " << k);
+      Eigen::Matrix<long double, Eigen::Dynamic, 1> expected(n + 1);
+      for (int j = 0; j <= n; ++j) expected(j) = reference.derivative(k, static_cast<long double>(x(j)));
+      const long double largest = expected.cwiseAbs().maxCoeff();
+      for (int j = 0; j <= n; ++j)
+        CHECK(std::abs(table(k, j) - expected(j)) <= 1e-13 * largest);
+    }
+    for (int j = 0; j <= n; ++j)  // 1 - s = s(1 - x) (1 - x is exact for x >= 1/2), to a few ulps of itself
+      CHECK(complement(j) == Approx(static_cast<double>(reference.step(1 - static_cast<long double>(x(j)))))
+                                 .epsilon(1e-14).margin(1e-300));
+  }
 }

@@ -10,8 +10,9 @@
 namespace flexarm::embedded {
 
 /// Fills `table` with replan(plan, t_now, measured, goal); the table's time 0 is t_now of the old plan. A table
-/// for n_e modes holds a replanned move of remaining time T_r in one piece when Coefficients >= 4 n_e + 33 +
-/// omega_(n_e) T_r / 2 (at most 256; beyond, pieces of 256: state_to_state.hpp), e.g. n_e = 3, T_r <= 2 s: 189.
+/// for n_e modes holds a replanned move of remaining time T_r in one piece when Coefficients >= 1 + N, N the
+/// smallest number >= 4 n_e + 32 + omega_(n_e) T_r / 2 with no prime factor above 5 (at most 256; beyond, pieces
+/// of 256: state_to_state.hpp), e.g. n_e = 3, T_r <= 2 s: 193.
 /// On an exception the table is left as it was.
 /// @throws InvalidInput as replan() does, and when the new plan exceeds the table's capacity; NumericalLimit as
 /// replan() and fill_plan_table() do.
