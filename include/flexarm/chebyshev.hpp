@@ -29,6 +29,14 @@ Scalar lobatto_node(int j, int n) {
   return s * s;
 }
 
+/// The same nodes exactly mirrored, x_(N-j) = 1 - x_j (x_(N/2) = 1/2): what a profile symmetric about 1/2 samples
+/// by halves (state_to_state_profile.hpp).
+template <class Scalar>
+Scalar mirrored_lobatto_node(int j, int n) {
+  if (2 * j == n) return Scalar(1) / 2;
+  return 2 * j > n ? Scalar(1 - lobatto_node<Scalar>(n - j, n)) : lobatto_node<Scalar>(j, n);
+}
+
 /// Rows of `values` are quantities sampled at the Lobatto nodes (columns j = 0..N, u_j = 2 x_j - 1).
 /// Returns the coefficients in the same layout (column k multiplies T_k), by the discrete cosine transform (DCT-I):
 /// an FFT where that is cheaper (cosine_transform.hpp), else a matrix product.
@@ -37,8 +45,7 @@ Eigen::Matrix<Scalar, Rows, Eigen::Dynamic> chebyshev_from_lobatto(
     const Eigen::Matrix<Scalar, Rows, Eigen::Dynamic>& values) {
   using std::cos;
   const Eigen::Index n = values.cols() - 1;
-  Eigen::Matrix<Scalar, Rows, Eigen::Dynamic> coefficients =
-      Eigen::Matrix<Scalar, Rows, Eigen::Dynamic>::Zero(values.rows(), n + 1);
+  Eigen::Matrix<Scalar, Rows, Eigen::Dynamic> coefficients(values.rows(), n + 1);  // every path sets every column
   if (n == 0) {
     coefficients.col(0) = 2 * values.col(0);
     return coefficients;

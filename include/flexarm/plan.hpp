@@ -255,10 +255,8 @@ class Plan {
       column(Operators::output(0)) = derivatives(0);
       column(Operators::output(1)) = derivatives(1);
       for (int k = 0; k < 4; ++k) column(Operators::full(k)) = apply(full, k);
-      for (int i = 0; i < n; ++i) {
-        const auto& operator_i = without[static_cast<std::size_t>(i)];
-        for (int k = 0; k < 3; ++k) column(Operators::without(i, k)) = apply(operator_i, k + 2);
-      }
+      for (int i = 0; i < n; ++i)
+        for (int k = 0; k < 3; ++k) column(Operators::without(i, k)) = apply(without[std::size_t(i)], k + 2);
     };
 
     const int nodes = degree_;
@@ -273,12 +271,11 @@ class Plan {
     for (int piece = 0; piece < piece_count; ++piece) {
       const Scalar left = profile.breakpoints[static_cast<std::size_t>(piece)];
       const Scalar width = profile.breakpoints[static_cast<std::size_t>(piece) + 1] - left;
-      for (int j = 0; j <= nodes; ++j) points(j) = left + width * detail::lobatto_node<Scalar>(j, nodes);
-      if (profile.operator_table) {
-        profile.operator_table(piece, points, table);
-      } else {
-        for (int j = 0; j <= nodes; ++j) sample_at(piece, points(j), table.col(j));
-      }
+      for (int j = 0; j <= nodes; ++j)
+        points(j) = left + width * (profile.operator_table ? detail::mirrored_lobatto_node<Scalar>(j, nodes)
+                                                           : detail::lobatto_node<Scalar>(j, nodes));
+      if (profile.operator_table) profile.operator_table(piece, points, table);
+      for (int j = 0; !profile.operator_table && j <= nodes; ++j) sample_at(piece, points(j), table.col(j));
       values.row(Rows::torque()) = J / (T * T) * table.row(Operators::full(2));
       values.row(Rows::torque_rate(n)) = J / (T * T * T) * table.row(Operators::full(3));
       values.row(Rows::output()) = table.row(Operators::output(0));

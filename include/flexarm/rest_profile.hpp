@@ -28,6 +28,12 @@ class RestProfile {
     Scalar scale(1);
     for (int k = 1; k <= half_order; ++k) scale *= Scalar(half_order + k) / Scalar(k);
     scale_ = scale * Scalar(2 * half_order + 1);
+    // C(2r + 1, r + 1 + i), i = 0..r, for s as a binomial tail (derivatives()).
+    const int n = 2 * half_order + 1;
+    tail_binomials_.resize(half_order + 1);
+    tail_binomials_(half_order) = Scalar(1);
+    for (int i = half_order; i > 0; --i)
+      tail_binomials_(i - 1) = tail_binomials_(i) * Scalar(half_order + 1 + i) / Scalar(n - half_order - i);
   }
 
   int half_order() const noexcept { return half_order_; }
@@ -64,21 +70,29 @@ class RestProfile {
   /// s^(k)(x_j) into out(k, j), k = 0 .. out.rows() - 1, at every point x_j in [0, 1] at once, and 1 - s(x_j) into
   /// `complement`: the formulas of derivative(), with the Jacobi polynomials' three-term recurrence (DLMF 18.9.1
   /// with alpha = beta) run over all points together and the powers of x (1 - x) carried along (each a product of
-  /// at most r + 1 factors: at most (r + 1) eps more rounding). s and 1 - s come from one step() each: the one
-  /// below 1/2 directly, the other as 1 minus it, without cancellation.
+  /// at most r + 1 factors: at most (r + 1) eps more rounding). Of s and 1 - s, the one at z = min(x, 1 - x) <= 1/2
+  /// is the binomial tail I_z(r+1, r+1) = z (z (1 - z))^r sum_i C(2r+1, r+1+i) (z / (1 - z))^i, i = 0..r: positive
+  /// terms in a variable <= 1 (a few r eps), without Boost's general ibeta; the other is 1 minus it.
   template <class Points, class Table, class Complement>
-  void derivatives(const Points& x, Table& out, Complement& complement) const {
+  void derivatives(const Points& x, Table&& out, Complement&& complement) const {
     using Row = Eigen::Array<Scalar, 1, Eigen::Dynamic>;
     const int r = half_order_;
     const Eigen::Index count = out.rows(), size = x.size();
     if (count == 0) return;
-    for (Eigen::Index j = 0; j < size; ++j) {
-      const bool low = x(j) <= Scalar(0.5);
-      const Scalar small = step(low ? Scalar(x(j)) : Scalar(1 - x(j)));
-      out(0, j) = low ? small : 1 - small;
-      complement(j) = low ? 1 - small : small;
-    }
     const Row t = 2 * x.array() - 1, product = x.array() * (1 - x.array());
+    {
+      const Row low = x.array().min(1 - x.array());
+      const Row ratio = low / (1 - low);
+      Row sum = Row::Constant(size, tail_binomials_(r)), weight = low;
+      for (int i = r - 1; i >= 0; --i) sum = sum * ratio + tail_binomials_(i);
+      for (int k = 0; k < r; ++k) weight *= product;
+      const Row tail = weight * sum;
+      for (Eigen::Index j = 0; j < size; ++j) {
+        const bool below = x(j) <= Scalar(0.5);
+        out(0, j) = below ? Scalar(tail(j)) : Scalar(1 - tail(j));
+        complement(j) = below ? Scalar(1 - tail(j)) : Scalar(tail(j));
+      }
+    }
     // (x (1 - x))^(r - j), from j = last_low (the lowest power asked for) down, multiplied up as j falls.
     const int last_low = std::min<int>(r, static_cast<int>(count) - 2);
     Row power = Row::Ones(size);
@@ -115,6 +129,7 @@ class RestProfile {
  private:
   int half_order_;
   Scalar scale_;
+  Eigen::Matrix<Scalar, Eigen::Dynamic, 1> tail_binomials_;
 };
 
 }  // namespace flexarm

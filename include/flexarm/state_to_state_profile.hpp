@@ -129,7 +129,10 @@ class FreeResponseProfile {
   /// max omega_q T over the modes the initial state excites: the phase a piece of the table must resolve.
   Scalar fastest_phase() const noexcept { return fastest_; }
 
-  /// The operators applied to y_d at every point x(j) in [0, 1]: out(r, j) with r as OperatorRows.
+  /// The operators applied to y_d at every point x(j) in [0, 1]: out(r, j) with r as OperatorRows. Points mirrored
+  /// about 1/2 (x(M - 1 - j) = 1 - x(j), as the Plan's nodes on one piece) take the step's symmetry,
+  /// s^(t)(1 - x) = (-1)^(t + 1) s^(t)(x) for t >= 1 and s(1 - x) = 1 - s(x): its derivatives are formed on the
+  /// lower half only.
   template <class Points, class Table>
   void sample(const Points& x, Table& out) const {
     using std::cos;
@@ -137,30 +140,46 @@ class FreeResponseProfile {
     using std::sin;
     using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
     using Row = Eigen::Array<Scalar, 1, Eigen::Dynamic>;
-    const int length = 2 * modes_ + 5, ops = operator_count();
+    const int length = 2 * modes_ + 5, ops = operator_count(), terms = length - 1;
     const Eigen::Index size = x.size();
+    bool mirrored = true;
+    for (Eigen::Index j = 0; j < size && mirrored; ++j) mirrored = x(size - 1 - j) == 1 - x(j);
+    const Eigen::Index lower = mirrored ? (size + 1) / 2 : size;
     Matrix step(length, size);
     Row complement(size);
-    shape_.derivatives(x, step, complement);
-    Matrix blend = -step.topRows(length - 1);
+    shape_.derivatives(x.head(lower), step.leftCols(lower), complement.head(lower));
+    for (Eigen::Index j = lower; j < size; ++j) {
+      const Eigen::Index image = size - 1 - j;
+      step(0, j) = complement(image);
+      complement(j) = step(0, image);
+      for (int t = 1; t < length; ++t) step(t, j) = t % 2 == 1 ? step(t, image) : Scalar(-step(t, image));
+    }
+    Matrix blend = -step.topRows(terms);
     blend.row(0) = complement.matrix();  // 1 - s(x) = s(1 - x), without cancellation near x = 1
     const Row rigid = rigid_offset_ + rigid_slope_ * x.array();
     // L[s y_f + w (rho0 + rho1 x)] + sum_q Re(L[w b_q e^(mu_q x)]), each by Leibniz' rule (see the file comment).
     const Matrix blended = weights_ * blend;
-    const Matrix rigid_part =
-        final_output_ * step.topRows(length - 1) + (blend.array().rowwise() * rigid).matrix();
+    const Matrix rigid_part = final_output_ * step.topRows(terms) + (blend.array().rowwise() * rigid).matrix();
     out.noalias() = rigid_value_ * rigid_part;
     out += rigid_slope_ * blended.topRows(ops);
     Row real(size), imaginary(size);
     for (int q = 0; q < modes_; ++q) {
       const auto index = static_cast<std::size_t>(q);
-      for (Eigen::Index j = 0; j < size; ++j) {
-        const Scalar phase = exponents_[index].imag() * x(j);
-        const Scalar decay = exp(exponents_[index].real() * x(j));
-        const Complex oscillation =
-            product(amplitudes_[index], Complex(Scalar(decay * cos(phase)), Scalar(decay * sin(phase))));
+      const Complex& mu = exponents_[index];
+      // b e^(mu x); on mirrored points e^(mu (1 - x)) = e^mu e^(-mu x): one sin/cos pair a mirrored pair.
+      const Complex at_one(Scalar(exp(mu.real()) * cos(mu.imag())), Scalar(exp(mu.real()) * sin(mu.imag())));
+      for (Eigen::Index j = 0; j < lower; ++j) {
+        const Scalar phase = mu.imag() * x(j), decay = exp(mu.real() * x(j));
+        const Scalar c = cos(phase), s = sin(phase);
+        const Complex oscillation = product(amplitudes_[index], Complex(Scalar(decay * c), Scalar(decay * s)));
         real(j) = oscillation.real();
         imaginary(j) = oscillation.imag();
+        const Eigen::Index image = size - 1 - j;
+        if (image < lower) continue;
+        const Complex inverse(Scalar(c / decay), Scalar(-s / decay));  // e^(-mu x)
+        const Complex reflected = product(amplitudes_[index], product(at_one, inverse));
+        real(image) = reflected.real();
+        imaginary(image) = reflected.imag();
       }
       out.array() += blended.middleRows(ops * (1 + 2 * q), ops).array().rowwise() * real -
                      blended.middleRows(ops * (2 + 2 * q), ops).array().rowwise() * imaginary;

@@ -158,6 +158,14 @@ class TorqueMoments {
   Vector moments_;
 };
 
+/// Where Miller's recurrence below starts for |z| = omega w / 2 (before any doubling).
+template <class Scalar>
+Eigen::Index quadrature_length(const Scalar& size) {
+  using std::cbrt;
+  using std::ceil;
+  return static_cast<Eigen::Index>(static_cast<double>(ceil(size + 12 * cbrt(size))) + 32);
+}
+
 /// The same by Duhamel's integral, int_0^w tau(t) e^(lambda (w - t)) dt with lambda = -zeta omega + i omega_d, in
 /// closed form against the torque's Chebyshev moments (`moments`: this piece's, shared by its modes): with
 /// u = 2 t / w - 1 the kernel is g(u) = e^(beta (1 - u)), beta = lambda w / 2, whose Chebyshev coefficients are
@@ -173,8 +181,6 @@ OscillatorState<Scalar> quadrature_step(const Eigen::Matrix<Scalar, Eigen::Dynam
                                         const Scalar& zeta, const Scalar& gain, const OscillatorState<Scalar>& start,
                                         const Scalar& width, TorqueMoments<Scalar>* shared = nullptr) {
   using std::abs;
-  using std::cbrt;
-  using std::ceil;
   using std::sqrt;
   using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
   TorqueMoments<Scalar> own(shared ? Vector::Zero(1) : c);
@@ -186,7 +192,7 @@ OscillatorState<Scalar> quadrature_step(const Eigen::Matrix<Scalar, Eigen::Dynam
   const Scalar inverse_re = z_re / (size * size), inverse_im = -z_im / (size * size);
   const Scalar eps = std::numeric_limits<Scalar>::epsilon();
   const Scalar big = sqrt(std::numeric_limits<Scalar>::max()), small = 1 / big;
-  auto count = static_cast<Eigen::Index>(static_cast<double>(ceil(size + 12 * cbrt(size))) + 32);
+  auto count = quadrature_length(size);
   Vector re, im;
   Scalar norm_re(0), norm_im(0);
   for (int attempt = 0; attempt < 8; ++attempt, count *= 2) {
@@ -226,9 +232,11 @@ OscillatorState<Scalar> quadrature_step(const Eigen::Matrix<Scalar, Eigen::Dynam
 /// The most phase (omega times the piece's width) the quadrature integrates: 1e4 Chebyshev moments.
 constexpr double kMaxQuadraturePhase = 2e4;
 
-/// One mode over one piece: the particular solution when its rounding is below `accuracy` (or, for accuracy 0,
-/// below the quadrature's own), which holds for a mode fast against the piece and the torque's degree; the
-/// quadrature otherwise, unless it would be too long. `unvouched` gets 0 when the chosen method is exact to rounding
+/// One mode over one piece: the quadrature when its Bessel series is at most twice as long as the torque's (then it
+/// costs less than the particular solution's repeated differentiation, and is exact to rounding); else the
+/// particular solution when its rounding is below `accuracy` (or, for accuracy 0, below the quadrature's own),
+/// which holds for a mode fast against the piece and the torque's degree; the quadrature otherwise, unless it would
+/// be too long. `unvouched` gets 0 when the chosen method is exact to rounding
 /// here; else the particular solution's rounding estimate (in delta; delta' takes omega times it), or infinity when
 /// neither method gives a finite answer.
 template <class Scalar>
@@ -244,6 +252,10 @@ OscillatorState<Scalar> oscillator_step(const Eigen::Matrix<Scalar, Eigen::Dynam
       16 * std::numeric_limits<Scalar>::epsilon() * abs(gain) * width * c.cwiseAbs().sum() / omega;
   // Where the quadrature can take over, the particular solution need not finish once it is known to lose.
   const bool quadrature_possible = omega * width <= Scalar(kMaxQuadraturePhase);
+  if (quadrature_possible && quadrature_length(omega * width / 2) <= 2 * c.size()) {
+    unvouched = Scalar(0);
+    return quadrature_step(c, omega, zeta, gain, start, width, moments);
+  }
   const Scalar give_up = quadrature_possible ? std::max(accuracy, quadrature_rounding)
                                              : std::numeric_limits<Scalar>::infinity();
   const OscillatorState<Scalar> fast = particular_solution_step(c, omega, zeta, gain, start, width, rounding, give_up);

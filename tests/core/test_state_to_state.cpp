@@ -99,10 +99,10 @@ TEST_CASE("state-to-state to rest: the window of T for n_e = 1, 3, 6 and 10, by 
           "[state_to_state]") {
   // The Hermite profile of eq. (10) (ProfileOptions::hermite) is refused outside 0.058-0.84 s for n_e = 6 and at
   // every T for n_e = 10 (test_numerical_limits.cpp). Here each end of the free response's window, to rest 1.1 rad
-  // away. Bound: 1e-9 of the move in joint-angle units (the end check accepts 1e-6), except for n_e = 10 at 0.1 s:
-  // there the double rounding of the sampled operators (about 1e-13 of each, checked against long double), amplified
-  // by the torque that stops ten modes in 0.1 s (3.7e5 N m), leaves 1.4e-9 in delta_i' T; rounding decides at this
-  // end (1.1e-9 at 0.105 s, 6.4e-10 at 0.11 s, 1.3e-10 at 0.12 s): 2e-9 there, and 1e-9 at 0.12 s. The final
+  // away. Bound: 1e-9 of the move in joint-angle units (the end check accepts 1e-6). The tightest is n_e = 10 at
+  // 0.1 s, where the rounding of the sampled operators (about 1e-13 of each against long double), amplified by the
+  // torque that stops ten modes in 0.1 s (3.7e5 N m), leaves 5.4e-10 in delta_i' T (7.6e-10 at 0.105 s, 2e-10
+  // at 0.12 s, 3e-13 at 3 s); below 0.1 s it grows steeply (3.9e-9 at 0.08 s). The final
   // state by the exact integration of the torque (torque_response.hpp); for T <= 1 s also, independently of it, by Duhamel's integral
   // (30-point Gauss panels of about a radian of the fastest mode). J theta'' = tau along the plan. n_e = 10 at 100 s
   // (435 pieces of degree 255) plans and is integrated in about 1 s.
@@ -110,7 +110,7 @@ TEST_CASE("state-to-state to rest: the window of T for n_e = 1, 3, 6 and 10, by 
                                           {6, 100.0}, {10, 0.1}, {10, 0.12}, {10, 3.0}, {10, 100.0}};
   for (const auto& [n, T] : cases) {
     INFO("n_e = " << n << ", T = " << T);
-    const double bound = (n == 10 && T < 0.11 ? 2e-9 : 1e-9) * 1.1;
+    const double bound = 1e-9 * 1.1;
     const auto model = ModalModel<double>::from_arm(flexarm::paper_arm<double>(), n);
     const auto initial = vibrating_state(n);
     const auto plan = flexarm::plan_state_to_state(model, initial, ArmState<double>::rest(1.2, n), T);
