@@ -158,7 +158,8 @@ Scalar max_abs_chebyshev(const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& values,
   using std::cos;
   using std::sin;
   const Eigen::Index width = degree + 1;
-  const int intervals = has_fft<Scalar> ? smooth_size(8 * degree + 64) : 8 * degree + 64;
+  // (for the FFT an even size with no prime factor above 5, from 8 degree + 32: at least 40 intervals)
+  const int intervals = has_fft<Scalar> ? 2 * smooth_size(4 * degree + 16) : 8 * degree + 64;
   // Chebyshev-spaced grid: extrema crowd towards the ends like the polynomial's oscillations. u_k = -cos(pi k / K)
   // by rotation (a sampling grid: its few-ulp drift over K steps moves no value, only where it is taken).
   std::vector<Scalar> grid(static_cast<std::size_t>(intervals) + 1);

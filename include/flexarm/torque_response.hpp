@@ -139,15 +139,15 @@ class TorqueMoments {
   const Vector& up_to(Eigen::Index count) {
     const Eigen::Index known = moments_.size();
     if (count <= known) return moments_;
-    const Eigen::Index size = c_.size();
-    Vector integrals(size + count);  // int T_n, n = 0 .. degree + count - 1
-    for (Eigen::Index n = 0; n < integrals.size(); ++n)
-      integrals(n) = n % 2 == 1 ? Scalar(0) : Scalar(2) / Scalar(1 - n * n);
+    const Eigen::Index size = c_.size(), formed = integrals_.size();
+    integrals_.conservativeResize(size + count);  // int T_n, n = 0 .. degree + count - 1
+    for (Eigen::Index n = formed; n < integrals_.size(); ++n)
+      integrals_(n) = n % 2 == 1 ? Scalar(0) : Scalar(2) / Scalar(1 - n * n);
     moments_.conservativeResize(count);
     for (Eigen::Index j = known; j < count; ++j) {
       Scalar sum(0);
       for (Eigen::Index k = j % 2; k < size; k += 2)  // k + j odd: both integrals vanish
-        sum += c_(k) * (integrals(k + j) + integrals(k > j ? k - j : j - k));
+        sum += c_(k) * (integrals_(k + j) + integrals_(k > j ? k - j : j - k));
       moments_(j) = sum / 2;
     }
     return moments_;
@@ -156,6 +156,7 @@ class TorqueMoments {
  private:
   Vector c_;  // with c_0 halved
   Vector moments_;
+  Vector integrals_;  // int T_n as far as the moments so far needed them
 };
 
 /// Where Miller's recurrence below starts for |z| = omega w / 2 (before any doubling).
