@@ -169,7 +169,7 @@ class FreeResponseProfile {
       // b e^(mu x); on mirrored points e^(mu (1 - x)) = e^mu e^(-mu x): one sin/cos pair a mirrored pair.
       const Complex at_one(Scalar(exp(mu.real()) * cos(mu.imag())), Scalar(exp(mu.real()) * sin(mu.imag())));
       for (Eigen::Index j = 0; j < lower; ++j) {
-        const Scalar phase = mu.imag() * x(j), decay = exp(mu.real() * x(j));
+        const Scalar phase = mu.imag() * x(j), decay = mu.real() == 0 ? Scalar(1) : Scalar(exp(mu.real() * x(j)));
         const Scalar c = cos(phase), s = sin(phase);
         const Complex oscillation = product(amplitudes_[index], Complex(Scalar(decay * c), Scalar(decay * s)));
         real(j) = oscillation.real();
