@@ -2,11 +2,15 @@
 // Vandermonde coefficients, Q inverted by Eigen LU at every sample) in the same run.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <flexarm/embedded/from_plan.hpp>
+#include <flexarm/embedded/held_torque_from_plan.hpp>
 #include <flexarm/embedded/plan_table.hpp>
 #include <flexarm/embedded/replan_table.hpp>
 #include <flexarm/flexarm.hpp>
 #include <flexarm/planner.hpp>
+
+#include <memory>
 
 #include "naive_planner.hpp"
 #include "vibrating_state.hpp"
@@ -236,5 +240,58 @@ void table_control_reference(benchmark::State& state) {
 }
 BENCHMARK(table_control_reference<double>)->Name("table_control_reference/double/modes:3");
 BENCHMARK(table_control_reference<float>)->Name("table_control_reference/float/modes:3");
+
+// A held torque of 2000 ticks (1 kHz, 2 s): the compact HeldTorqueTable (levels and tick states) against the same
+// plan as a PlanTable of 2000 polynomial pieces, in the same run; the bytes of each as counters.
+const flexarm::Plan<double>& held_plan() {
+  static const flexarm::Plan<double> plan = [] {
+    const auto& model = model_with(3);
+    flexarm::TorqueSteps<double> steps{1e-3, {}};
+    for (int k = 0; k < 2000; ++k) steps.levels.push_back(std::sin(0.01 * k) + 0.3 * std::cos(0.37 * k));
+    const auto initial = flexarm::ArmState<double>::rest(0, 3);
+    const flexarm::HeldTorque<double> held(model, steps, initial);
+    auto final_state = initial;
+    final_state.angle = held.tick_states()(0, 2000);
+    final_state.angle_rate = held.tick_states()(1, 2000);
+    final_state.deflection = held.tick_states().col(2000).segment(2, 3);
+    final_state.deflection_rate = held.tick_states().col(2000).segment(5, 3);
+    return flexarm::plan_torque_steps(model, steps, initial, final_state);
+  }();
+  return plan;
+}
+using HeldTable = flexarm::embedded::HeldTorqueTable<float, 3, 2000, 16>;
+using PiecesTable = flexarm::embedded::PlanTable<float, 3, 2000, 16>;
+
+template <class Table, bool ByTick>
+void held_torque_sample(benchmark::State& state) {
+  const auto table = std::make_unique<Table>();
+  held_plan().table(*table);
+  typename Table::Sample sample{};
+  int k = 0;
+  for (auto _ : state) {
+    if constexpr (ByTick) {
+      table->evaluate_tick(k, sample);
+    } else {
+      table->evaluate(static_cast<float>(k) * 1e-3f + 3e-4f, sample);
+    }
+    benchmark::DoNotOptimize(sample);
+    k = k == 1999 ? 0 : k + 1;
+  }
+  state.counters["table_bytes"] = static_cast<double>(sizeof(Table));
+}
+BENCHMARK(held_torque_sample<HeldTable, true>)->Name("held_torque/held_table_by_tick/float/ticks:2000");
+BENCHMARK(held_torque_sample<HeldTable, false>)->Name("held_torque/held_table_at_time/float/ticks:2000");
+BENCHMARK(held_torque_sample<PiecesTable, false>)->Name("held_torque/plan_table_at_time/float/pieces:2000");
+
+void held_plan_evaluate(benchmark::State& state) {
+  auto sample = held_plan().make_sample();
+  int k = 0;
+  for (auto _ : state) {
+    held_plan().evaluate(k * 1e-3 + 3e-4, sample);
+    benchmark::DoNotOptimize(sample.torque);
+    k = k == 1999 ? 0 : k + 1;
+  }
+}
+BENCHMARK(held_plan_evaluate)->Name("held_torque/plan_evaluate/double/ticks:2000");
 
 }  // namespace

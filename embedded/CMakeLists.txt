@@ -20,6 +20,7 @@ function(flexarm_firmware name main plan)
       -nostartfiles -T ${linker_script} -Wl,--gc-sections -Wl,-Map=${name}.map ${ARGN} -o ${elf}
     DEPENDS ${firmware_sources} ${CMAKE_CURRENT_SOURCE_DIR}/${main} ${linker_script}
       ${FLEXARM_GENERATED_DIR}/${plan}.hpp ${PROJECT_SOURCE_DIR}/include/flexarm/embedded/plan_table.hpp
+      ${PROJECT_SOURCE_DIR}/include/flexarm/embedded/held_torque_table.hpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
     COMMENT "Cross-compiling ${name}.elf" VERBATIM)
   set(firmware_images ${firmware_images} ${elf} PARENT_SCOPE)
@@ -46,5 +47,21 @@ foreach(modes 3 10)
       PROPERTIES TIMEOUT 120)
   endforeach()
 endforeach()
+# The held-torque plan: read tick by tick (no time) and checked by integrating its levels on the host; and the plan
+# code alone, for its size in flash and its instructions a sample.
+if(FLEXARM_STEPS_PLAN_HEADER)
+  set(plan steps_plan_3_float)
+  flexarm_firmware(print_ticks_3_float print_ticks.cpp ${plan} --specs=rdimon.specs)
+  flexarm_firmware(plan_steps_3_float plan_only.cpp ${plan} -nostdlib -Wl,--start-group -lc -lgcc -Wl,--end-group)
+  add_test(NAME firmware_ticks_steps_3_float
+    COMMAND ${CMAKE_COMMAND} -DQEMU=${FLEXARM_QEMU_ARM} -DSIZE=${FLEXARM_ARM_SIZE}
+      -DELF=${CMAKE_CURRENT_BINARY_DIR}/print_ticks_3_float.elf -DTOOL=$<TARGET_FILE:flexarm_plan_tool>
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_ticks.cmake)
+  add_test(NAME firmware_plan_code_steps_3_float
+    COMMAND ${CMAKE_COMMAND} -DQEMU=${FLEXARM_QEMU_ARM} -DNM=${FLEXARM_ARM_NM} -DSIZE=${FLEXARM_ARM_SIZE}
+      -DELF=${CMAKE_CURRENT_BINARY_DIR}/plan_steps_3_float.elf -DPLAN=${plan}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_plan_code.cmake)
+  set_tests_properties(firmware_ticks_steps_3_float firmware_plan_code_steps_3_float PROPERTIES TIMEOUT 120)
+endif()
 add_custom_target(flexarm_firmware ALL DEPENDS ${firmware_images})
 add_dependencies(flexarm_firmware flexarm_generated_plan_headers)  # the headers come from tests/embedded

@@ -3,12 +3,8 @@
 # -D QEMU, NM, ELF, TOOL, MODES, SCALAR.
 get_filename_component(name ${ELF} NAME_WE)
 set(log ${CMAKE_CURRENT_BINARY_DIR}/${name}.log)
-execute_process(COMMAND timeout 60 ${QEMU} -M mps2-an386 -cpu cortex-m4 -nographic -monitor none -serial null
-                  -semihosting-config enable=on,target=native -kernel ${ELF}
-                OUTPUT_FILE ${log} RESULT_VARIABLE status)
-if(NOT status EQUAL 0)
-  message(FATAL_ERROR "${name}: the firmware exited with ${status} (log: ${log})")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/run_firmware.cmake)
+run_firmware(${ELF} ${log})
 execute_process(COMMAND ${TOOL} check ${MODES} ${SCALAR} ${log} RESULT_VARIABLE status)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "${name}: its samples differ from the double plan")

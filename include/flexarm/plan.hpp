@@ -27,6 +27,7 @@
 #include "flexarm/design_output.hpp"
 #include "flexarm/end_check.hpp"
 #include "flexarm/error.hpp"
+#include "flexarm/held_torque.hpp"
 #include "flexarm/modal_model.hpp"
 #include "flexarm/operator_polynomial.hpp"
 #include "flexarm/plan_rows.hpp"
@@ -78,6 +79,20 @@ class Plan {
     check_and_find_peak(initial, final_state);
   }
 
+  /// The plan of a torque held over each tick (held_torque.hpp), under the same invariant; its robust_order() is 1.
+  /// It evaluates the held states in closed form, by the tick rule of held_torque.hpp.
+  /// @throws InvalidInput for bad steps or states; NumericalLimit as above.
+  Plan(const ModalModel<Scalar, Modes>& model, const TorqueSteps<Scalar>& steps, const State& initial,
+       const State& final_state)
+      : model_(model), duration_(steps.duration()), degree_(1), robust_order_(1), design_(design_output(model)),
+        held_(model_, steps, initial) {
+    detail::validate_state(final_state, model_.modes(), "final");
+    const StateHistory<Scalar, Modes> history = held_.history(model_);
+    degree_ = history.degree;
+    tabulate(history);
+    check_and_find_peak(initial, final_state);
+  }
+
   const ModalModel<Scalar, Modes>& model() const noexcept { return model_; }
   Scalar duration() const noexcept { return duration_; }
   /// The polynomial degree of the profile (of each piece).
@@ -87,6 +102,8 @@ class Plan {
   /// The piece boundaries in time, 0 = t_0 < ... < t_pieces = T.
   const std::vector<Scalar>& breakpoints() const noexcept { return breakpoints_; }
   int robust_order() const noexcept { return robust_order_; }
+  /// The levels and tick states of a held-torque plan (plan_torque_steps and the steps family); null otherwise.
+  const HeldTorque<Scalar, Modes>* held_torque() const noexcept { return held_.empty() ? nullptr : &held_; }
   /// The design output of eq. (6) / (14); y_d = theta + c^T delta (+ gamma theta' + d^T delta') holds for m = 1.
   const DesignOutput<Scalar, Modes>& design() const noexcept { return design_; }
   /// c_i of eq. (8).
@@ -122,6 +139,7 @@ class Plan {
   /// tau_d(t): one Clenshaw recurrence, zero outside [0, T] and for a non-finite t.
   Scalar torque(const Scalar& t) const noexcept {
     if (!(t >= 0 && t <= duration_)) return Scalar(0);
+    if (!held_.empty()) return held_.level(held_.tick_at(t));
     const int piece = piece_at(t);
     const Eigen::Index width = degree_ + 1;
     return boost::math::chebyshev_clenshaw_recurrence(torque_coefficients_.data() + piece * width,
@@ -131,6 +149,10 @@ class Plan {
   /// tau_d, theta_c,d and theta_c,d' at time t: the three rows eq. (15) needs, tabulated on their own so that a
   /// control period pays for three polynomials only. Outside [0, T]: the boundary values with zero torque.
   ControlReference<Scalar> control_reference(const Scalar& t) const noexcept {
+    if (!held_.empty()) {
+      const long tick = t >= 0 ? held_.tick_at(t) : 0;  // NaN: the start, as below
+      return held_.control_reference(model_, tick, t >= 0 ? t - held_.period() * Scalar(tick) : Scalar(0));
+    }
     int piece = 0;
     Scalar u(-1);
     if (t > duration_) {
@@ -153,6 +175,15 @@ class Plan {
     const bool inside = t >= 0 && t <= duration_;
     return {inside ? values(0) : Scalar(0), values(1), values(2)};
   }
+
+  /// The reference of tick k of a held-torque plan, with no floating-point time: level k (zero outside 0..N-1) and
+  /// theta_c, theta_c' at t_k. On a plan without ticks (ticks() == 0) every tick is out of range: zero torque, the
+  /// initial state.
+  ControlReference<Scalar> control_reference_at_tick(long k) const noexcept {
+    return held_.empty() ? control_reference(Scalar(-1)) : held_.control_reference(model_, k, Scalar(0));
+  }
+  /// N for a held-torque plan of N levels (ticks 0..N, tick N the rest after the move); 0 for any other plan.
+  long ticks() const noexcept { return held_.ticks(); }
 
   /// A sample with its vectors sized for this plan (allocates once; reuse it in the control loop).
   Sample make_sample() const {
@@ -181,6 +212,7 @@ class Plan {
       piece = piece_at(t);
       u = local_u(piece, t);
     }
+    if (!held_.empty()) return evaluate_held(t, status, out);
     const int n = model_.modes();
     Eigen::Matrix<Scalar, kQuantities, 1, 0, kMaxQuantities, 1> values(coefficients_.rows());
     if (parity_split_) {
@@ -204,16 +236,7 @@ class Plan {
     }
 
     out.time = t;
-    out.torque = values(Rows::torque());
-    out.torque_rate = values(Rows::torque_rate(n));
-    out.output = values(Rows::output());
-    out.output_rate = values(Rows::output_rate(n));
-    out.angle = values(Rows::angle());
-    out.angle_rate = values(Rows::angle_rate(n));
-    out.angle_acceleration = values(Rows::angle_acceleration());
-    out.deflection = values.segment(Rows::deflection(0), n);
-    out.deflection_rate = values.segment(Rows::deflection_rate(n, 0), n);
-    out.deflection_acceleration = values.segment(Rows::deflection_acceleration(n, 0), n);
+    detail::load_sample(values, out, n);
     if (status != EvalStatus::ok) {
       // Held at the boundary state: no torque, the modes in free motion (at rest for rest-to-rest plans).
       out.torque = out.torque_rate = out.angle_acceleration = Scalar(0);
@@ -295,59 +318,40 @@ class Plan {
     finish_table(profile.symmetric && piece_count == 1 && !model_.is_damped());
   }
 
-  /// Samples the history's states at each piece's Lobatto nodes, with what follows from them.
   void tabulate(const StateHistory<Scalar, Modes>& history) {
-    const int n = model_.modes();
-    const Eigen::Index piece_count = static_cast<Eigen::Index>(history.breakpoints.size()) - 1;
     breakpoints_ = history.breakpoints;
-    coefficients_.resize(7 + 3 * n, piece_count * (degree_ + 1));
-    Eigen::Matrix<Scalar, kQuantities, Eigen::Dynamic> values(7 + 3 * n, degree_ + 1);
-    Sample s = make_sample();
-    for (Eigen::Index piece = 0; piece < piece_count; ++piece) {
-      const Scalar left = breakpoints_[static_cast<std::size_t>(piece)];
-      const Scalar width = breakpoints_[static_cast<std::size_t>(piece) + 1] - left;
-      for (int j = 0; j <= degree_; ++j) {
-        history.states(static_cast<int>(piece), left + width * detail::lobatto_node<Scalar>(j, degree_), s);
-        detail::complete_state_sample(model_, design_, s);
-        detail::store_sample(s, values.col(j), n);
-      }
-      coefficients_.middleCols(piece * (degree_ + 1), degree_ + 1) =
-          detail::chebyshev_from_lobatto<Scalar, kQuantities>(values);
-    }
+    Sample sample = make_sample();
+    detail::tabulate_history(model_, design_, history, sample, coefficients_);
     finish_table(false);
+  }
+
+  /// evaluate() of a held-torque plan: the closed-form state at t's tick (the boundary state outside [0, T]).
+  EvalStatus evaluate_held(const Scalar& t, EvalStatus status, Sample& out) const noexcept {
+    const long tick = status == EvalStatus::ok ? held_.tick_at(t) : (status == EvalStatus::after_end ? ticks() : 0);
+    held_.state_into(model_, tick, status == EvalStatus::ok ? t - held_.period() * Scalar(tick) : Scalar(0), out);
+    out.time = t;
+    out.torque = status == EvalStatus::ok ? held_.level(tick) : Scalar(0);
+    out.torque_rate = Scalar(0);
+    detail::complete_state_sample(model_, design_, out);  // eqs. (2)-(3), (6) / (14)
+    set_clamped_and_tip_angles(model_, out);              // eqs. (4), (5)
+    set_motor_angle(model_, out);
+    return status;
   }
 
   /// The overflow check and the tables every plan derives once its coefficients are in place.
   void finish_table(bool parity) {
     const int n = model_.modes();
-    const Scalar T = duration_;
-    // A sample sums at most sum |c_k| per row (|T_k(u)| <= 1), Clenshaw's recurrence up to (degree + 1) times
-    // that: the bound must be finite too, or a sample could overflow although every coefficient is finite.
-    // (evaluated once: a lazy product would redo the row sums for every element)
-    const Eigen::Matrix<Scalar, Eigen::Dynamic, 1> sample_bound =
-        coefficients_.cwiseAbs().rowwise().sum() * Scalar(2 * (degree_ + 1));
-    if (!coefficients_.allFinite() || !sample_bound.allFinite())
-      throw NumericalLimit("the plan overflows the scalar type (duration = " + detail::format_value(T) +
-                           " s, degree = " + std::to_string(degree_) +
-                           "): choose a longer duration, a lower degree or fewer modes");
+    detail::check_no_overflow(coefficients_, degree_, duration_);
     parity_split_ = parity;
     if (parity_split_) detail::split_by_parity(coefficients_, odd_table_, even_table_, odd_constants_, degree_, n);
     torque_coefficients_ = coefficients_.row(Rows::torque()).transpose();
-    // theta_c = theta + sum phi_i'(0) delta_i (eq. (4), the hub gains) is linear: the same combination of rows.
-    control_coefficients_.resize(3, coefficients_.cols());
-    control_coefficients_.row(0) = coefficients_.row(Rows::torque());
-    control_coefficients_.row(1) = coefficients_.row(Rows::angle());
-    control_coefficients_.row(2) = coefficients_.row(Rows::angle_rate(n));
-    for (int i = 0; i < n; ++i) {
-      control_coefficients_.row(1) += model_.hub_gains()(i) * coefficients_.row(Rows::deflection(i));
-      control_coefficients_.row(2) += model_.hub_gains()(i) * coefficients_.row(Rows::deflection_rate(n, i));
-    }
+    detail::control_rows(model_.hub_gains(), coefficients_, control_coefficients_);
   }
 
-  /// The piece holding t in [0, T] (the later one at a breakpoint).
+  /// The piece holding t in [0, T]: the later one at a breakpoint, and within boundary_slack(T) below it.
   int piece_at(const Scalar& t) const noexcept {
     const auto begin = breakpoints_.begin() + 1, end = breakpoints_.end() - 1;
-    return static_cast<int>(std::upper_bound(begin, end, t) - begin);
+    return static_cast<int>(std::upper_bound(begin, end, t + detail::boundary_slack(duration_)) - begin);
   }
 
   Scalar local_u(int piece, const Scalar& t) const noexcept {
@@ -357,9 +361,14 @@ class Plan {
   }
 
   void check_and_find_peak(const State& initial, const State& final_state) {
+    using std::abs;
     initial_ = boundary_state(Scalar(-1));
     final_ = boundary_state(Scalar(1));
     detail::check_end_states(model_, *this, initial, final_state);
+    if (!held_.empty()) {
+      for (const Scalar& level : held_.levels()) peak_torque_ = std::max(peak_torque_, Scalar(abs(level)));
+      return;
+    }
     // max |tau_d|: the piece ends and the zeros of tau_d'.
     peak_torque_ = detail::max_abs_chebyshev<Scalar>(
         torque_coefficients_, coefficients_.row(Rows::torque_rate(model_.modes())).transpose(), degree_, pieces());
@@ -381,6 +390,7 @@ class Plan {
   int degree_;
   int robust_order_;
   DesignOutput<Scalar, Modes> design_;
+  HeldTorque<Scalar, Modes> held_;  // empty unless the torque is held over ticks
   std::vector<Scalar> breakpoints_;
   CoefficientTable coefficients_;
   Eigen::Matrix<Scalar, Eigen::Dynamic, 1> torque_coefficients_;

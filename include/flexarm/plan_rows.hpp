@@ -35,6 +35,36 @@ void store_sample(const Sample& s, Column&& column, int n) {
   column.segment(PlanRows::deflection_acceleration(n, 0), n) = s.deflection_acceleration;
 }
 
+/// A sample's quantities from a column of evaluated rows (the inverse of store_sample).
+template <class Values, class Sample>
+void load_sample(const Values& values, Sample& out, int n) noexcept {
+  out.torque = values(PlanRows::torque());
+  out.torque_rate = values(PlanRows::torque_rate(n));
+  out.output = values(PlanRows::output());
+  out.output_rate = values(PlanRows::output_rate(n));
+  out.angle = values(PlanRows::angle());
+  out.angle_rate = values(PlanRows::angle_rate(n));
+  out.angle_acceleration = values(PlanRows::angle_acceleration());
+  out.deflection = values.segment(PlanRows::deflection(0), n);
+  out.deflection_rate = values.segment(PlanRows::deflection_rate(n, 0), n);
+  out.deflection_acceleration = values.segment(PlanRows::deflection_acceleration(n, 0), n);
+}
+
+/// The three rows eq. (15) reads (tau, theta_c, theta_c') from a coefficient table: theta_c = theta +
+/// sum phi_i'(0) delta_i (eq. (4), the hub gains) is linear, so its coefficients are the same combination of rows.
+template <class Gains, class Table, class Control>
+void control_rows(const Gains& hub_gains, const Table& coefficients, Control& control) {
+  const int n = static_cast<int>(hub_gains.size());
+  control.resize(3, coefficients.cols());
+  control.row(0) = coefficients.row(PlanRows::torque());
+  control.row(1) = coefficients.row(PlanRows::angle());
+  control.row(2) = coefficients.row(PlanRows::angle_rate(n));
+  for (int i = 0; i < n; ++i) {
+    control.row(1) += hub_gains(i) * coefficients.row(PlanRows::deflection(i));
+    control.row(2) += hub_gains(i) * coefficients.row(PlanRows::deflection_rate(n, i));
+  }
+}
+
 /// For a symmetric profile (y - mid odd about T/2) and even operators (undamped), the odd rows have only odd
 /// Chebyshev terms besides their constant, and the even rows only even terms: the others vanish in exact arithmetic
 /// and are set to zero here (they are rounding, ~1e-17 of the row), then packed apart.

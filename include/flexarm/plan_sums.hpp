@@ -4,6 +4,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
+
+#include "flexarm/error.hpp"
 
 namespace flexarm::detail {
 
@@ -32,6 +35,20 @@ void accumulate(const Table& table, const Basis& basis, Values& values) noexcept
   } else {
     for (Eigen::Index k = 0; k < table.cols(); ++k) values.noalias() += basis(k) * table.col(k);
   }
+}
+
+/// A sample sums at most sum |c_k| per row (|T_k(u)| <= 1), Clenshaw's recurrence up to (degree + 1) times that:
+/// the bound must be finite too, or a sample could overflow although every coefficient is finite.
+/// @throws NumericalLimit when it is not.
+template <class Table, class Scalar>
+void check_no_overflow(const Table& coefficients, int degree, const Scalar& duration) {
+  // (evaluated once: a lazy product would redo the row sums for every element)
+  const Eigen::Matrix<Scalar, Eigen::Dynamic, 1> sample_bound =
+      coefficients.cwiseAbs().rowwise().sum() * Scalar(2 * (degree + 1));
+  if (!coefficients.allFinite() || !sample_bound.allFinite())
+    throw NumericalLimit("the plan overflows the scalar type (duration = " + format_value(duration) +
+                         " s, degree = " + std::to_string(degree) +
+                         "): choose a longer duration, a lower degree or fewer modes");
 }
 
 }  // namespace flexarm::detail

@@ -10,9 +10,11 @@
 #include <vector>
 
 #include "flexarm/arm_state.hpp"
+#include "flexarm/chebyshev.hpp"
 #include "flexarm/design_output.hpp"
 #include "flexarm/error.hpp"
 #include "flexarm/modal_model.hpp"
+#include "flexarm/plan_rows.hpp"
 #include "flexarm/profile.hpp"
 
 namespace flexarm {
@@ -52,6 +54,29 @@ void complete_state_sample(const ModalModel<Scalar, Modes>& model, const DesignO
                               omega.cwiseProduct(omega).cwiseProduct(s.deflection);  // eq. (3)
   s.output = design.output(s.angle, s.deflection, s.angle_rate, s.deflection_rate);
   s.output_rate = design.output(s.angle_rate, s.deflection_rate, s.angle_acceleration, s.deflection_acceleration);
+}
+
+/// Samples the history's states at each piece's Lobatto nodes, with what follows from them, into `coefficients`
+/// (a Plan's table: rows as plan_rows.hpp, degree + 1 Chebyshev columns a piece). `s` is a sized scratch sample.
+template <class Scalar, int Modes, class Table>
+void tabulate_history(const ModalModel<Scalar, Modes>& model, const DesignOutput<Scalar, Modes>& design,
+                      const StateHistory<Scalar, Modes>& history, PlanSample<Scalar, Modes>& s, Table& coefficients) {
+  const int n = model.modes(), degree = history.degree;
+  const auto& breakpoints = history.breakpoints;
+  const Eigen::Index piece_count = static_cast<Eigen::Index>(breakpoints.size()) - 1;
+  coefficients.resize(7 + 3 * n, piece_count * (degree + 1));
+  Eigen::Matrix<Scalar, Table::RowsAtCompileTime, Eigen::Dynamic> values(7 + 3 * n, degree + 1);
+  for (Eigen::Index piece = 0; piece < piece_count; ++piece) {
+    const Scalar left = breakpoints[static_cast<std::size_t>(piece)];
+    const Scalar width = breakpoints[static_cast<std::size_t>(piece) + 1] - left;
+    for (int j = 0; j <= degree; ++j) {
+      history.states(static_cast<int>(piece), left + width * lobatto_node<Scalar>(j, degree), s);
+      complete_state_sample(model, design, s);
+      store_sample(s, values.col(j), n);
+    }
+    coefficients.middleCols(piece * (degree + 1), degree + 1) =
+        chebyshev_from_lobatto<Scalar, Table::RowsAtCompileTime>(values);
+  }
 }
 
 }  // namespace detail

@@ -121,7 +121,8 @@ py::dict plan_sample(const Plan<double>& plan, const py::object& t) {
 
 const char* const kTorqueDoc =
     "torque(t) -> float or numpy.ndarray\n\n"
-    "tau_d(t) [N m], zero outside [0, T] and for a non-finite t: a float for a float, an array of t's shape\n"
+    "tau_d(t) [N m], zero outside [0, T] and for a non-finite t (a held-torque plan: level k on [k h, (k + 1) h),\n"
+    "zero from T on, a time within 4 ulps of T below a tick's start in that tick): a float for a float, an array of t's shape\n"
     "for an array (or list), evaluated in C++ with the GIL released, bit for bit as the C++ Plan::torque().";
 
 const char* const kSampleDoc =
@@ -183,6 +184,21 @@ void bind_plan(py::module_& module) {
           "c_i of the design output y = theta + sum c_i delta_i, eq. (8).")
       .def_property_readonly("initial_state", &Plan<double>::initial_state, "The plan's state at t = 0.")
       .def_property_readonly("final_state", &Plan<double>::final_state, "The plan's state at t = T.")
+      .def_property_readonly("ticks", &Plan<double>::ticks,
+                             "N for a held-torque plan of N levels (tick N is the rest after the move); 0 otherwise.")
+      .def_property_readonly(
+          "levels",
+          [](const Plan<double>& plan) -> py::object {
+            if (!plan.held_torque()) return py::none();
+            return to_array(plan.held_torque()->levels());
+          },
+          "The held levels [N m] of a held-torque plan (level k on [k h, (k + 1) h)); None for other plans.")
+      .def(
+          "sample_times",
+          [](const Plan<double>& plan, double rate) { return to_array(flexarm::sample_times(plan.duration(), rate)); },
+          py::arg("rate"),
+          "sample_times(rate) -> numpy.ndarray\n\nThe grid `flexarm plan --rate` samples: t_k = k / rate before T, "
+          "then T itself (the end state's row).")
       .def("torque", &plan_torque, py::arg("t"), kTorqueDoc)
       .def("sample", &plan_sample, py::arg("t"), kSampleDoc)
       .def("__repr__", [](const Plan<double>& plan) {

@@ -29,6 +29,10 @@ void clenshaw_block(const double* const* coefficients, std::size_t length, const
 }  // namespace
 
 void torque_batch(const Plan<double>& plan, const double* times, double* out, std::size_t count) noexcept {
+  if (plan.held_torque()) {  // stored levels, by the tick rule: nothing to interpolate
+    for (std::size_t j = 0; j < count; ++j) out[j] = plan.torque(times[j]);
+    return;
+  }
   const auto width = static_cast<std::size_t>(plan.degree()) + 1;  // >= 4: the recurrence has a loop
   const std::vector<double>& breakpoints = plan.breakpoints();
   const double duration = plan.duration();
@@ -45,7 +49,8 @@ void torque_batch(const Plan<double>& plan, const double* times, double* out, st
       double local = -1;
       if (t >= 0 && t <= duration) {
         // Plan::piece_at() and Plan::local_u().
-        piece = static_cast<std::size_t>(std::upper_bound(breakpoints.begin() + 1, breakpoints.end() - 1, t) -
+        piece = static_cast<std::size_t>(std::upper_bound(breakpoints.begin() + 1, breakpoints.end() - 1,
+                                                          t + detail::boundary_slack(duration)) -
                                          (breakpoints.begin() + 1));
         local = 2 * (t - breakpoints[piece]) / (breakpoints[piece + 1] - breakpoints[piece]) - 1;
       }

@@ -167,3 +167,29 @@ def test_iteration_limit_as_the_tool(model, steps_plan):
     assert same.peak == steps_plan.peak
     assert "iteration_limit = 0 is invalid" in message_of(lambda: flexarm.minimum_peak_plan(
         model, 90 * DEGREE, 2.0, family="steps", control_rate=RATE, iteration_limit=0))
+
+
+@pytest.mark.parametrize("rate, duration", [(300, 2.0), (1000, 2.0), (3000, 1.7)])
+def test_held_levels_at_the_tools_ticks(model, rate, duration):
+    # A zero-order-hold controller applies level k from t = k / rate: plan.torque there is exactly that level
+    # (a breakpoint k h and a tick k / rate may differ by an ulp), and the grid ends at T with the rest after the move.
+    plan = flexarm.minimum_peak_plan(model, 90 * DEGREE, duration, family="steps", control_rate=rate).plan
+    t = plan.sample_times(rate)
+    levels = plan.levels
+    assert plan.ticks == len(levels) == len(t) - 1
+    np.testing.assert_array_equal(t[:-1], np.arange(len(levels)) / rate)
+    assert t[-1] == plan.duration
+    np.testing.assert_array_equal(plan.torque(t[:-1]), levels)  # exact: stored levels, nothing interpolated
+    np.testing.assert_array_equal(plan.sample(t)["tau"][:-1], levels)
+    end = plan.sample(t[-1])
+    assert end["tau"] == 0.0
+    # At rest at 90 deg: the closed-form propagation over N steps, to its rounding (1e-12).
+    assert end["theta_c"] == pytest.approx(90 * DEGREE, abs=1e-12)
+    assert np.max(np.abs(end["delta_dot"])) < 1e-12
+
+
+def test_polynomial_plans_have_no_ticks(model):
+    plan = flexarm.plan_rest_to_rest(model, 90 * DEGREE, 1.234)
+    assert plan.ticks == 0 and plan.levels is None
+    t = plan.sample_times(300)
+    assert t[-1] == 1.234 and t[-2] < 1.234 and len(t) == 372  # ticks k = 0..370 before T (370 / 300 = 1.2333 s), then T

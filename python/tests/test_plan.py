@@ -10,8 +10,9 @@ RATE = 500
 
 
 def times(duration):
-    # src/cli/plan_sampling.cpp: t_k = k / rate for k = 0 .. round(T rate)
-    return np.arange(round(duration * RATE) + 1, dtype=np.float64) / RATE
+    # the tool's grid (flexarm::sample_times): t_k = k / rate before T, then T
+    grid = np.arange(int(np.ceil(duration * RATE - 1e-9)), dtype=np.float64) / RATE
+    return np.append(grid, duration)
 
 
 def assert_same_as_cli(plan, table):

@@ -1,5 +1,6 @@
 // flexarm excite: the periodic multisine experiment (flexarm::identification::excite) as CSV t,tau, its report
 // (crest factor, rms, peak, the arm's excursion under it), and a plot of the torque and its spectrum.
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <unsupported/Eigen/FFT>
@@ -81,9 +82,16 @@ std::string report_text(const Excitation& e, const std::string& arm, int modes, 
 void run_excite(const CommonOptions& common, const ExciteOptions& options) {
   chosen_format(common.format, {"csv"});
   const auto [low, high] = band_of(options.band);
-  const double samples = std::floor(options.duration * options.rate + 1e-9);
+  const double exact = options.duration * options.rate, samples = std::round(exact);
   if (!(samples <= 5e7))
     throw UsageError("--duration x --rate asks for " + printf_string("%.0f", samples) + " samples: at most 50 million");
+  // Nothing is rounded: a record is a whole number of samples (1e-9 relative absorbs the decimal input's rounding).
+  if (!(std::abs(exact - samples) <= 1e-9 * std::max(1.0, samples)) || samples < 1)
+    throw UsageError("--duration " + printf_string("%g s", options.duration) + " at " +
+                     printf_string("%g Hz", options.rate) + " is " + printf_string("%.6g", exact) +
+                     " samples: not a whole number; choose a duration of a whole number of samples (" +
+                     printf_string("%g s", std::max(1.0, std::floor(exact)) / options.rate) + " or " +
+                     printf_string("%g s", (std::floor(exact) + 1) / options.rate) + ")");
   if (std::fmod(samples, options.periods) != 0)
     throw UsageError("--duration " + printf_string("%g s", options.duration) + " at " +
                      printf_string("%g Hz", options.rate) + " is " + printf_string("%.0f", samples) +

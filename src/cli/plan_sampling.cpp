@@ -1,5 +1,6 @@
 #include "plan_sampling.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -133,15 +134,21 @@ std::vector<double> plan_times(double duration, double rate, double extra_time) 
   const double samples = std::round((duration + extra_time) * rate);
   if (!(samples <= 5e7))
     throw UsageError("--time x --rate asks for " + std::to_string(samples) + " samples: at most 50 million");
-  return sample_times(duration + extra_time, rate);
+  std::vector<double> times = sample_times(duration + extra_time, rate);
+  if (extra_time > 0) {  // the row at T, with the end state, among the samples of the settling time
+    const auto after = std::lower_bound(times.begin(), times.end(), duration - detail::boundary_slack(duration));
+    if (after == times.end() || std::abs(*after - duration) > detail::boundary_slack(duration)) {
+      times.insert(after, duration);
+    } else {
+      *after = duration;
+    }
+  }
+  return times;
 }
 
 std::vector<double> sample_times(double duration, double rate) {
-  const double last = std::round(duration * rate);
-  if (!(last >= 0) || last > 1e9) throw std::invalid_argument("the sample grid is too large");
-  std::vector<double> times(static_cast<std::size_t>(last) + 1);
-  for (std::size_t k = 0; k < times.size(); ++k) times[k] = static_cast<double>(k) / rate;
-  return times;
+  if (!(duration * rate <= 1e9)) throw std::invalid_argument("the sample grid is too large");
+  return flexarm::sample_times(duration, rate);
 }
 
 }  // namespace flexarm::cli

@@ -27,12 +27,12 @@ std::vector<std::string> plan_columns(int modes, bool motor = false);
 /// The plan evaluated at every time (the library's evaluator, unchanged).
 Table plan_table(const Plan<double>& plan, const std::vector<double>& times);
 
-/// The sample grid of `options` (t = k / rate up to round(T rate)), with a clear error when too large.
+/// The sample grid of `options` (sample_times()), with a clear error when too large.
 std::vector<double> plan_times(const PlanOptions& options, double extra_time = 0);
 /// The same for a plan of `duration` (min-time finds its own).
 std::vector<double> plan_times(double duration, double rate, double extra_time = 0);
 
-/// The sample grid t_k = k / rate, k = 0 .. round(duration * rate), both ends included.
+/// The sample grid: t_k = k / rate for every tick before the duration T, then T itself (the end state's row).
 std::vector<double> sample_times(double duration, double rate);
 
 }  // namespace flexarm::cli

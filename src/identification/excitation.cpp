@@ -130,7 +130,10 @@ Excitation excite(const ExcitationRequest& request) {
   detail::require(request.clipping_iterations >= 0, "clipping_iterations", request.clipping_iterations, ">= 0");
   detail::require(std::isfinite(request.duration) && request.duration > 0, "duration", request.duration,
                   "a finite value > 0 [s]");
-  const double samples_total = std::floor(request.duration * rate + 1e-9);
+  const double samples_exact = request.duration * rate, samples_total = std::round(samples_exact);
+  // A record is a whole number of samples: nothing is rounded (1e-9 relative absorbs the input's decimal rounding).
+  detail::require(std::abs(samples_exact - samples_total) <= 1e-9 * std::max(1.0, samples_total), "duration",
+                  request.duration, "a whole number of samples at " + detail::format_value(rate) + " Hz");
   const int period_samples = static_cast<int>(std::min(samples_total / request.periods, 1e9));
   detail::require(period_samples >= 4, "duration", request.duration,
                   ">= " + detail::format_value(4.0 * request.periods / rate) + " s (4 samples a period)");

@@ -10,3 +10,5 @@ endforeach()
 # The bad-input cases in two sources of one executable (one more link would cost more than the split saves).
 target_sources(test_cli_errors PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors_optimal_identify.cpp)
 
+# The held-torque outputs read as a controller applies them, beside the optimal plans that make them.
+target_sources(test_cli_optimal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/held_torque_outputs.cpp)

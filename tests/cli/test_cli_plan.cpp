@@ -163,14 +163,17 @@ TEST_CASE("-o /dev/null writes in place: a special file is never replaced by a r
   CHECK(S_ISCHR(info.st_mode));
 }
 
-TEST_CASE("the sample grid is t = k / rate up to round(T rate), both ends included") {
+TEST_CASE("the sample grid is t = k / rate before T, then T itself") {
   const auto fast = parse_csv(run({"plan", "--rate", "10000"}).out);
   CHECK(fast.rows.size() == 20001);
   CHECK(fast.rows[3][0] == flexarm::cli::format_number(3 / 10000.0));
+  CHECK(fast.rows.back()[0] == "2");
   const auto odd = parse_csv(run({"plan", "--time", "1.2345"}).out);
-  REQUIRE(odd.rows.size() == 1236);  // round(1234.5) = 1235
-  CHECK(odd.rows.back()[0] == flexarm::cli::format_number(1235 / 1000.0));
-  CHECK(odd.rows.back()[1] == "0");  // after T the torque is zero
+  REQUIRE(odd.rows.size() == 1236);  // k = 0 .. 1234 (1.234 s), then T
+  CHECK(odd.rows[1234][0] == flexarm::cli::format_number(1234 / 1000.0));
+  CHECK(odd.rows.back()[0] == "1.2345");
+  // At T the paper's torque is zero (degree 4 n_e + 7): its rounding, ~1e-16 of the 2.8 N m peak.
+  CHECK(std::abs(std::strtod(odd.rows.back()[1].c_str(), nullptr)) < 1e-14);
 }
 
 TEST_CASE("plan options: degree, modes, robust order, angles in degrees, a state-to-state move") {

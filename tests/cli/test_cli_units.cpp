@@ -39,7 +39,13 @@ TEST_CASE("the sample grid includes both ends") {
   CHECK(t.front() == 0);
   CHECK(t.back() == 2);
   CHECK(t[1] == 1 / 1000.0);
-  CHECK(sample_times(0.0004, 1000).size() == 1);
+  // Shorter than a tick: the start and T. A tick within 4 ulps of T is T itself; one beyond T is not sampled.
+  CHECK(sample_times(0.0004, 1000) == std::vector<double>{0, 0.0004});
+  const auto thirds = sample_times(1.236, 300);  // 370 / 300 = 1.2333 < T < 371 / 300
+  CHECK(thirds.size() == 372);
+  CHECK(thirds[370] == 370 / 300.0);
+  CHECK(thirds.back() == 1.236);
+  CHECK(sample_times(0.7, 3000).size() == 2101);  // 2100 / 3000 is 0.7 to the ulp: T itself ends the grid
 }
 
 TEST_CASE("to_csv writes one header row and the cells") {

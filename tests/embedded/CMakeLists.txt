@@ -36,6 +36,21 @@ foreach(modes 3 10)
     list(APPEND generated_headers ${header})
   endforeach()
 endforeach()
+# A held-torque plan (the steps family's minimum peak, 90 deg in 2 s at 1 kHz) as the tool exports it: a
+# HeldTorqueTable of 2000 ticks, for the firmware's tick-by-tick test. Only where the tool has the optimiser.
+if(TARGET flexarm_cli AND TARGET flexarm_optimization)
+  set(header ${FLEXARM_GENERATED_DIR}/steps_plan_3_float.hpp)
+  add_custom_command(OUTPUT ${header}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${FLEXARM_GENERATED_DIR}
+    COMMAND flexarm_cli plan --modes 3 --profile min-peak --family steps --time 2 --rate 1000 --format cpp
+      --scalar float --name steps_plan_3_float -o ${header}
+    DEPENDS flexarm_cli
+    COMMENT "Writing the steps family's minimum-peak plan as a C++ header")
+  list(APPEND generated_headers ${header})
+  set(FLEXARM_STEPS_PLAN_HEADER ON CACHE INTERNAL "The held-torque plan header is generated")
+else()
+  set(FLEXARM_STEPS_PLAN_HEADER OFF CACHE INTERNAL "The held-torque plan header is generated")
+endif()
 add_custom_target(flexarm_generated_plan_headers DEPENDS ${generated_headers})
 
 flexarm_add_test(${CMAKE_CURRENT_SOURCE_DIR}/test_table_header.cpp)
@@ -52,3 +67,16 @@ add_dependencies(embedded_example flexarm_generated_plan_headers)
 add_test(NAME docs_embedded_example COMMAND embedded_example)
 set_tests_properties(docs_embedded_example PROPERTIES
   PASS_REGULAR_EXPRESSION "peak torque 2\\.78[0-9]* N m \\(table: 2\\.78[0-9]*\\), final angle 1\\.5707[0-9]* rad")
+
+# The same loop for a held-torque plan, read by tick index.
+if(FLEXARM_STEPS_PLAN_HEADER)
+  add_executable(embedded_ticks_example ${PROJECT_SOURCE_DIR}/docs/embedded_ticks_example.cpp)
+  target_include_directories(embedded_ticks_example PRIVATE ${PROJECT_SOURCE_DIR}/include ${FLEXARM_GENERATED_DIR})
+  target_link_libraries(embedded_ticks_example PRIVATE flexarm_warnings)
+  target_compile_features(embedded_ticks_example PRIVATE cxx_std_17)
+  target_compile_options(embedded_ticks_example PRIVATE -fno-exceptions -fno-rtti -Wdouble-promotion)
+  add_dependencies(embedded_ticks_example flexarm_generated_plan_headers)
+  add_test(NAME docs_embedded_ticks_example COMMAND embedded_ticks_example)
+  set_tests_properties(docs_embedded_ticks_example PROPERTIES
+    PASS_REGULAR_EXPRESSION "2000 ticks, peak torque 0\\.629[0-9]* N m \\(table: 0\\.629[0-9]*\\), final angle 1\\.5707[0-9]* rad, torque after the move 0\n")
+endif()

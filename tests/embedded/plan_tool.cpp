@@ -2,8 +2,10 @@
 // target printed against the plan in double.
 //   flexarm_plan_tool header MODES float|double NAME FILE   the paper's arm, n_e = MODES, 90 deg in 2 s
 //   flexarm_plan_tool check MODES float|double LOG           LOG: lines "t tau theta_c theta_c' y_t delta_1"
+//   flexarm_plan_tool check-ticks MODES T LOG                 LOG: a held-torque plan's ticks (embedded/print_ticks.cpp)
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <exception>
 #include <flexarm/embedded/table_header.hpp>
@@ -12,6 +14,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -58,6 +61,60 @@ int check_log(int modes, const std::string& scalar, const std::string& file) {
   return complete && worst_torque <= tolerance && worst_angle <= tolerance ? 0 : 1;
 }
 
+/// A held-torque plan's ticks as the target read them (level and state at each tick k = 0..N over T): the levels,
+/// applied tick by tick and integrated exactly against the paper's modes (each mode's phasor z = delta' + i omega
+/// delta turns by e^(i omega h) and gains g tau (e^(i omega h) - 1) / (i omega) a tick), must leave every mode at
+/// rest, the arm at 90 deg, and pass through the states the table printed.
+int check_ticks(int modes, double duration, const std::string& file) {
+  const auto model = flexarm::ModalModel<double>::from_arm(flexarm::paper_arm<double>(), modes);
+  const double J = model.total_inertia(), move = 1.5707963267948966;
+  std::ifstream log(file);
+  std::string line, tag;
+  std::vector<std::vector<double>> ticks;
+  while (std::getline(log, line)) {
+    std::istringstream fields(line);
+    int k = 0;
+    if (!(fields >> tag >> k) || tag != "tick" || k != static_cast<int>(ticks.size())) continue;
+    std::vector<double> row(5 + 2 * static_cast<std::size_t>(modes));
+    for (double& value : row) fields >> value;
+    if (fields) ticks.push_back(row);
+  }
+  if (ticks.size() < 2) return std::printf("no ticks in %s\n", file.c_str()), 1;
+  const std::size_t count = ticks.size() - 1;
+  const double h = duration / static_cast<double>(count);
+  std::vector<std::complex<double>> phasor(static_cast<std::size_t>(modes), 0.0);
+  double angle = 0, rate = 0, worst_state = 0;
+  for (std::size_t k = 0; k <= count; ++k) {
+    double clamped = angle;  // eq. (4) on the exact state, against the printed theta_c
+    for (int i = 0; i < modes; ++i)
+      clamped += model.hub_gains()(i) * phasor[static_cast<std::size_t>(i)].imag() / model.frequencies()(i);
+    worst_state = std::max(worst_state, std::abs(ticks[k][3] - clamped) / move);
+    if (k == count) break;
+    const double tau = ticks[k][0];
+    angle += rate * h + tau * h * h / (2 * J);  // eq. (2)
+    rate += tau * h / J;
+    for (int i = 0; i < modes; ++i) {
+      const double omega = model.frequencies()(i);
+      const std::complex<double> turn = std::polar(1.0, omega * h), i_omega(0, omega);
+      auto& z = phasor[static_cast<std::size_t>(i)];
+      z = turn * z + model.input_gains()(i) * tau * (turn - 1.0) / i_omega;
+    }
+  }
+  double peak = 0, worst_mode = 0;
+  for (std::size_t k = 0; k < count; ++k) peak = std::max(peak, std::abs(ticks[k][0]));
+  for (int i = 0; i < modes; ++i) {
+    const double omega = model.frequencies()(i);
+    const double envelope = 4 * peak * std::abs(model.input_gains()(i)) / (omega * omega);
+    worst_mode = std::max(worst_mode, std::abs(phasor[static_cast<std::size_t>(i)]) / omega / envelope);
+  }
+  std::printf("%zu ticks; residual %.3g of the unshaped envelope, final angle error %.3g rad, worst tick state "
+              "error %.3g of the move; torque after the move %g\n",
+              count, worst_mode, std::abs(angle - move), worst_state, ticks[count][0]);
+  // Float levels are rounded to 2^-24 of themselves: over N ticks the rounding leaves at most
+  // N 6e-8 omega h / 4 of the envelope (4.2e-6 for the paper's third mode at 1 kHz); the states are rounded once.
+  return worst_mode <= 5e-6 && std::abs(angle - move) <= 1e-6 && worst_state <= 1e-6 && ticks[count][0] == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -65,7 +122,9 @@ int main(int argc, char** argv) {
     const std::string command = argc > 1 ? argv[1] : "";
     if (command == "header" && argc == 6) return write_header(std::stoi(argv[2]), argv[3], argv[4], argv[5]);
     if (command == "check" && argc == 5) return check_log(std::stoi(argv[2]), argv[3], argv[4]);
-    std::cerr << "usage: flexarm_plan_tool header MODES float|double NAME FILE | check MODES float|double LOG\n";
+    if (command == "check-ticks" && argc == 5) return check_ticks(std::stoi(argv[2]), std::stod(argv[3]), argv[4]);
+    std::cerr << "usage: flexarm_plan_tool header MODES float|double NAME FILE | check MODES float|double LOG | "
+                 "check-ticks MODES T LOG\n";
     return 2;
   } catch (const std::exception& error) {
     std::cerr << "flexarm_plan_tool: " << error.what() << "\n";

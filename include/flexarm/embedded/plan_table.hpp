@@ -222,11 +222,13 @@ struct PlanTable {
     return coefficients.data() + piece * kMaxCoefficients * kRows;
   }
 
-  /// The piece holding t in [0, T] (the later one at a breakpoint) and t's local u there.
+  /// The piece holding t in [0, T] (the later one at a breakpoint, and within 4 ulps of T below it: the tick rule
+  /// of flexarm::HeldTorque) and t's local u there.
   Scalar local_u(Scalar t, std::size_t& piece) const noexcept {
     const std::size_t last = static_cast<std::size_t>(pieces) - 1;
+    const Scalar later = t + Scalar(4) * std::numeric_limits<Scalar>::epsilon() * duration();
     piece = 0;
-    while (piece < last && t >= breakpoints[piece + 1]) ++piece;
+    while (piece < last && later >= breakpoints[piece + 1]) ++piece;
     return (t - breakpoints[piece]) * scales[piece] - Scalar(1);
   }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "flexarm/embedded/from_plan.hpp"
+#include "flexarm/embedded/held_torque_from_plan.hpp"
 #include "flexarm/error.hpp"
 #include "flexarm/planner.hpp"
 
@@ -95,14 +96,75 @@ inline std::string array_literal(const std::vector<double>& values, TableScalar 
 
 }  // namespace detail
 
+namespace detail {
+
+/// A header's first lines, up to the table's opening brace: what it holds, and the one include it needs.
+inline std::string header_start(const std::string& summary, const std::string& include, const std::string& table_type,
+                                const std::string& name) {
+  return "// The flexarm plan " + summary + ".\n" +
+         "// Written by flexarm from a plan computed in double; every number reads back as written.\n" +
+         "#pragma once\n\n#include <flexarm/embedded/" + include + ">\n\n" + "inline constexpr " + table_type + " " +
+         name + " = {\n";
+}
+
+/// The header of a held-torque plan: `inline constexpr flexarm::embedded::HeldTorqueTable<S, n_e, N, terms> NAME`.
+template <int PlanModes>
+std::string held_torque_table_header(const Plan<double, PlanModes>& plan, const std::string& name,
+                                     TableScalar scalar) {
+  const HeldTableData data = held_table_data(plan);
+  if (scalar == TableScalar::float32) {
+    check_held_capacity<float>(data, data.modes, data.ticks, data.coefficients);
+  } else {
+    check_held_capacity<double>(data, data.modes, data.ticks, data.coefficients);
+  }
+  const char* type = table_scalar_name(scalar);
+  const auto number = [scalar](double value) { return scalar_literal(value, scalar); };
+  const auto array = [scalar](const std::vector<double>& values) { return array_literal(values, scalar); };
+  const std::string table_type = "flexarm::embedded::HeldTorqueTable<" + std::string(type) + ", " +
+                                 std::to_string(data.modes) + ", " + std::to_string(data.ticks) + ", " +
+                                 std::to_string(data.coefficients) + ">";
+  std::string text = header_start(name + ": " + std::to_string(data.modes) + " modes, a torque held over " +
+                                      std::to_string(data.ticks) + " ticks of " +
+                                      flexarm::detail::format_value(data.period) + " s, T = " +
+                                      flexarm::detail::format_value(data.end_time) + " s, peak torque " +
+                                      flexarm::detail::format_value(data.peak_torque) + " N m, in " + type,
+                                  "held_torque_table.hpp", table_type, name);
+  text += "    " + std::to_string(data.ticks) + ",  // ticks\n";
+  text += "    " + std::to_string(data.coefficients) + ",  // coefficient_count\n";
+  text += std::string("    ") + (data.has_tip_angle ? "true" : "false") + ",  // has_tip_angle\n";
+  text += "    " + number(data.period) + ",  // period [s]\n";
+  text += "    " + number(data.rate) + ",  // rate [1/s]\n";
+  text += "    " + number(data.end_time) + ",  // end_time [s]\n";
+  text += "    " + number(data.peak_torque) + ",  // peak_torque [N m]\n";
+  text += "    " + number(data.inverse_inertia) + ",  // inverse_inertia [1/(kg m^2)]\n";
+  text += "    " + array(data.input_gains) + ",  // input_gains\n";
+  text += "    " + array(data.static_gains) + ",  // static_gains [s^2]\n";
+  text += "    " + array(data.stiffness) + ",  // stiffness [1/s^2]\n";
+  text += "    " + array(data.friction) + ",  // friction [1/s]\n";
+  text += "    " + array(data.hub_gains) + ",  // hub_gains\n";
+  text += "    " + array(data.tip_gains) + ",  // tip_gains\n";
+  text += "    " + array(data.output_weights) + ",  // output_weights\n";
+  text += "    " + array(data.free_motion) + ",  // free_motion: A then B of each mode, of T_k(u)\n";
+  text += "    " + array(data.levels) + ",  // levels [N m]\n";
+  text += "    // states: theta, theta', delta_i, delta_i' at each tick\n    ";
+  const std::size_t rows = 2 + 2 * static_cast<std::size_t>(data.modes);
+  text += array_literal(data.states, scalar, rows, [](std::size_t tick) { return "tick " + std::to_string(tick); });
+  text += "};\n";
+  return text;
+}
+
+}  // namespace detail
+
 /// The text of a C++17 header defining `plan` as `inline constexpr flexarm::embedded::PlanTable<S, n_e, pieces,
 /// degree + 1> NAME` at global scope (S float or double, coefficients rounded once from double). It includes only
-/// <flexarm/embedded/plan_table.hpp>.
+/// <flexarm/embedded/plan_table.hpp>. A held-torque plan is written as a HeldTorqueTable (held_torque_table.hpp):
+/// its levels and tick states, 4 + 2 n_e numbers a tick.
 /// @throws InvalidInput when `name` is not a valid identifier (validate_identifier); NumericalLimit when the
 ///         coefficients overflow the scalar type.
 template <int PlanModes>
 std::string plan_table_header(const Plan<double, PlanModes>& plan, const std::string& name, TableScalar scalar) {
   validate_identifier(name);
+  if (plan.held_torque()) return detail::held_torque_table_header(plan, name, scalar);
   const detail::TableShape shape = detail::table_shape(plan);
   if (scalar == TableScalar::float32) {
     detail::check_range<float>(plan, shape);
@@ -129,14 +191,12 @@ std::string plan_table_header(const Plan<double, PlanModes>& plan, const std::st
   const std::string table_type = "flexarm::embedded::PlanTable<" + std::string(type) + ", " +
                                  std::to_string(shape.modes) + ", " + std::to_string(shape.pieces) + ", " +
                                  std::to_string(shape.coefficients) + ">";
-  std::string text;
-  text += "// The flexarm plan " + name + ": " + std::to_string(shape.modes) + " modes, " +
-          std::to_string(shape.pieces) + (shape.pieces == 1 ? " piece" : " pieces") + " of degree " +
-          std::to_string(plan.degree()) + ", T = " + flexarm::detail::format_value(plan.duration()) +
-          " s, peak torque " + flexarm::detail::format_value(plan.peak_torque()) + " N m, in " + type + ".\n";
-  text += "// Written by flexarm from a plan computed in double; every number reads back as written.\n";
-  text += "#pragma once\n\n#include <flexarm/embedded/plan_table.hpp>\n\n";
-  text += "inline constexpr " + table_type + " " + name + " = {\n";
+  std::string text = detail::header_start(
+      name + ": " + std::to_string(shape.modes) + " modes, " + std::to_string(shape.pieces) +
+          (shape.pieces == 1 ? " piece" : " pieces") + " of degree " + std::to_string(plan.degree()) + ", T = " +
+          flexarm::detail::format_value(plan.duration()) + " s, peak torque " +
+          flexarm::detail::format_value(plan.peak_torque()) + " N m, in " + type,
+      "plan_table.hpp", table_type, name);
   text += "    " + std::to_string(shape.pieces) + ",  // pieces\n";
   text += "    " + std::to_string(shape.coefficients) + ",  // coefficient_count\n";
   text += std::string("    ") + (shape.parity_split ? "true" : "false") + ",  // parity_split\n";
