@@ -182,9 +182,10 @@ double robust_dense_peak(int steps, double T) {
   const auto tolerance = optimization::unshaped_bang_bang_tolerance(arm, kTorqueLimit, kTolerance);
   for (std::size_t g = 0; g < grid.size(); ++g) {
     const auto [i, omega] = grid[g];
-    // Mode i's residual |g_i| |S(omega)| / omega <= tolerance_i, S = J travel / T int u e^(-i omega T x) dx.
-    const double lambda = omega * T;
-    const double beta = tolerance[static_cast<std::size_t>(i)] * T * omega /
+    // Mode i's residual |g_i| |S(omega)| / omega <= tolerance_i (omega_i / omega)^2 (V of the perturbed plant's own
+    // envelope, as the steps family's), S = J travel / T int u e^(-i omega T x) dx.
+    const double lambda = omega * T, ratio = arm.frequencies()(i) / omega;
+    const double beta = tolerance[static_cast<std::size_t>(i)] * ratio * ratio * T * omega /
                         (std::abs(arm.input_gains()(i)) * arm.total_inertia() * std::abs(travel));
     for (int d = 0; d < kDirections; ++d) {
       const int row = equalities + 2 * S + kDirections * static_cast<int>(g) + d;

@@ -111,7 +111,8 @@ const Plan<double>& time_plan(const MinimumTimeResult& result) { return result.b
 const char* const kResidualsDoc =
     "{frequency error: residual [%]} at -0.2, -0.1, -0.05, 0.05, 0.1, 0.2: the residual the plan leaves with every\n"
     "plant frequency off by that relative error, worst mode, in % of the unshaped rigid bang-bang's envelope\n"
-    "4 tau_ref |phi_i'(0)| / omega_i^2 (tau_ref: reference_torque), as `flexarm plan --profile` reports it.";
+    "on that plant, 4 tau_ref |phi_i'(0)| / (omega_i (1 + e))^2 (tau_ref: reference_torque), as `flexarm plan --profile`\n"
+    "reports it.";
 
 }  // namespace
 
@@ -150,11 +151,13 @@ void bind_optimization(py::module_& module) {
 
   py::class_<RobustnessBand>(module, "RobustnessBand",
                              "Frequency-robustness constraints: the residual amplitude of each mode i after T at most "
-                             "tolerance[i] for plant frequencies over omega_i (1 +- band).")
+                             "tolerance[i] (omega_i / omega)^2 (the same fraction of that plant's own unshaped envelope) for plant "
+                             "frequencies omega over omega_i (1 +- band).")
       .def(py::init(&make_band), py::arg("tolerance") = py::none(), py::arg("band") = 0.15, py::arg("samples") = 9,
            py::arg("polygon") = 12, py::arg("fraction") = 0.0,
            "RobustnessBand(tolerance=None, band=0.15, samples=9, polygon=12, fraction=0.0)\n\n"
-           "tolerance: one per mode, in the units of delta_i (see unshaped_bang_bang_tolerance()); without it,\n"
+           "tolerance: one per mode at its nominal frequency, in the units of delta_i (see\n"
+           "unshaped_bang_bang_tolerance()); without it,\n"
            "fraction V in (0, 1) sets it to V x the unshaped rigid bang-bang's envelope (band then in (0, 0.5]).")
       .def_property_readonly(
           "tolerance", [](const RobustnessBand& band) { return to_array(band.tolerance); }, "Per mode, in delta_i.")

@@ -34,8 +34,8 @@ std::string text_table(const opt::Comparison& comparison, const ModalModel<doubl
     out += "T = " + printf_string("%g", comparison.duration) + " s, rigid floor " +
            printf_string("%.4f", comparison.reference_torque) + " N m; ";
   out += "move " + printf_string("%g", comparison.travel / kDegree) + " deg, n_e = " + std::to_string(model.modes()) +
-         "\nresidual: max_i A_i / (4 tau_ref |phi_i'(0)| / omega_i^2) in %, A_i the mode's amplitude after the move "
-         "(Duhamel), tau_ref = " +
+         "\nresidual: max_i A_i / (4 tau_ref |phi_i'(0)| / omega^2) in %, A_i the mode's amplitude after the move "
+         "(Duhamel), omega = omega_i (1 + e) the plant's own frequency, tau_ref = " +
          printf_string("%g", comparison.reference_torque) + " N m; +-e: the worse of both signs\n";
   int width = 36;  // the labels' column: as wide as the longest
   for (const auto& row : comparison.methods) width = std::max(width, static_cast<int>(row.label.size()));
@@ -81,7 +81,8 @@ nlohmann::json comparison_json(const opt::Comparison& comparison) {
                              {"frequency_errors", comparison.frequency_errors},
                              {"curve_errors", comparison.curve_errors},
                              {"residual_definition",
-                              "percent of 4 tau_ref |phi_i'(0)| / omega_i^2, worst mode, undamped Duhamel response"},
+                              "percent of 4 tau_ref |phi_i'(0)| / omega^2 at the plant's own frequency "
+                              "omega = omega_i (1 + e), worst mode, undamped Duhamel response"},
                              {"methods", methods}};
   if (comparison.given_torque) {
     document["torque_limit"] = comparison.torque_limit;

@@ -156,7 +156,8 @@ std::string optimal_report_text(const OptimalReport& report) {
   for (const auto& [error, percent] : report.residuals) text += printf_string(" %+7.0f %%", 100 * error);
   text += "\n  % of the unshaped envelope:       ";
   for (const auto& [error, percent] : report.residuals) text += printf_string(" %9.3g", percent);
-  text += "\n  (worst mode; the envelope of the unshaped rigid bang-bang's residual, 4 tau_ref |phi_i'(0)| / omega_i^2," +
+  text += "\n  (worst mode; the envelope of the unshaped rigid bang-bang's residual on the same plant,"
+          " 4 tau_ref |phi_i'(0)| / (omega_i (1 + e))^2," +
           printf_string(" tau_ref = %.6g N m)\n", report.reference_torque);
   return text;
 }

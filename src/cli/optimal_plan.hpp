@@ -34,7 +34,8 @@ struct OptimalReport {
   std::optional<double> torque_limit, rate_limit, band, tolerance;
   int lp_solves = 0;
   double seconds = 0;  ///< time spent in the search [s]
-  /// (frequency error, residual in % of the unshaped envelope 4 tau_ref |phi_i'(0)| / omega_i^2, worst mode).
+  /// (frequency error e, residual in % of the unshaped envelope 4 tau_ref |phi_i'(0)| / (omega_i (1 + e))^2, worst
+  /// mode).
   std::vector<std::pair<double, double>> residuals;
 };
 

@@ -33,14 +33,14 @@ struct Sampled {
   }
 };
 
-/// Residual of mode i as a fraction of the unshaped envelope 4 tau_ref |b_i| / omega_i^2, worst mode.
+/// Residual of mode i on the plant off by `error` as a fraction of that plant's own unshaped envelope
+/// 4 tau_ref |b_i| / omega^2 (unshaped_envelope()), worst mode.
 double residual_fraction(const ModalModel<double>& model, const Sampled& torque, double reference, double error) {
   double worst = 0;
   for (int i = 0; i < model.modes(); ++i) {
-    const double nominal = model.frequencies()(i), omega = nominal * (1 + error);
-    const double amplitude = residual_amplitude(torque.spectrum(omega), omega, model.input_gains()(i));
-    const double envelope = 4 * reference * std::abs(model.input_gains()(i)) / (nominal * nominal);
-    worst = std::max(worst, amplitude / envelope);
+    const double omega = model.frequencies()(i) * (1 + error), gain = model.input_gains()(i);
+    worst = std::max(worst, residual_amplitude(torque.spectrum(omega), omega, gain) /
+                                unshaped_envelope(reference, gain, omega));
   }
   return worst;
 }

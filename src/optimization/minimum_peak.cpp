@@ -154,10 +154,10 @@ class BandConstraints {
     int points;
   };
 
-  /// The bound on |S_i(omega T)|: the tolerance on |g_i| |int tau e^(-i omega t) dt| / omega (residual_vibration.hpp)
-  /// with tau = J travel / T^2 tau~(t / T).
+  /// The bound on |S_i(omega T)|: the tolerance on the plant of frequency omega on |g_i| |int tau e^(-i omega t) dt|
+  /// / omega (residual_vibration.hpp) with tau = J travel / T^2 tau~(t / T).
   double bound(int i, double omega) const {
-    return band_.tolerance[static_cast<std::size_t>(i)] * T_ * omega /
+    return band_.tolerance_at(i, model_.frequencies()(i), omega) * T_ * omega /
            (std::abs(model_.input_gains()(i)) * model_.total_inertia() * distance_);
   }
 
@@ -305,10 +305,8 @@ std::vector<double> unshaped_bang_bang_tolerance(const ModalModel<double>& model
                   "a finite value > 0 [N m]");
   detail::require(std::isfinite(fraction) && fraction > 0, "fraction", fraction, "a finite value > 0");
   std::vector<double> tolerance;
-  for (int i = 0; i < model.modes(); ++i) {
-    const double omega = model.frequencies()(i);
-    tolerance.push_back(fraction * 4 * torque_limit * std::abs(model.input_gains()(i)) / (omega * omega));
-  }
+  for (int i = 0; i < model.modes(); ++i)
+    tolerance.push_back(fraction * unshaped_envelope(torque_limit, model.input_gains()(i), model.frequencies()(i)));
   return tolerance;
 }
 

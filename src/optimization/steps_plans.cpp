@@ -41,9 +41,9 @@ std::vector<FrequencyResidual> residuals_from(const ModalModel<double>& model,
   for (const double error : reported_frequency_errors()) {
     double worst = 0;
     for (int i = 0; i < model.modes(); ++i) {
-      const double nominal = model.frequencies()(i), omega = nominal * (1 + error), gain = model.input_gains()(i);
-      const double envelope = 4 * reference_torque * std::abs(gain) / (nominal * nominal);
-      worst = std::max(worst, residual_amplitude(spectrum(omega), omega, gain) / envelope);
+      const double omega = model.frequencies()(i) * (1 + error), gain = model.input_gains()(i);
+      worst = std::max(worst, residual_amplitude(spectrum(omega), omega, gain) /
+                                  unshaped_envelope(reference_torque, gain, omega));
     }
     result.push_back({error, 100 * worst});
   }

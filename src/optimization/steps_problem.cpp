@@ -99,10 +99,10 @@ class StepsLp {
     ++cuts_;
   }
 
-  /// The bound on |int tau~ e^(-i omega T x) dx| that keeps mode i's residual within its tolerance
-  /// (residual_vibration.hpp: |g| |S| / omega, S = J travel / T int tau~ e^(-i lambda x) dx).
+  /// The bound on |int tau~ e^(-i omega T x) dx| that keeps mode i's residual within its tolerance on the plant of
+  /// frequency omega (residual_vibration.hpp: |g| |S| / omega, S = J travel / T int tau~ e^(-i lambda x) dx).
   double bound(int i, double omega) const {
-    return limits_.robustness->tolerance[static_cast<std::size_t>(i)] * T_ * omega /
+    return limits_.robustness->tolerance_at(i, model_.frequencies()(i), omega) * T_ * omega /
            (std::abs(model_.input_gains()(i)) * model_.total_inertia() * std::abs(travel_));
   }
 

@@ -1,8 +1,10 @@
 // flexarm plan and simulate --profile min-peak | min-time, end to end (the built binary): the CSV's columns and
 // grid as for every plan, at rest at the end, the JSON summary's residuals at +-5, 10, 20 %, the report beside the
-// output, and the plan on CVODE's independent integration. Steps family at low rates: each run well under a second.
+// output, the robust plan's torque over its whole band, and the plan on CVODE's independent integration. Steps
+// family at low rates: each run well under a second.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
@@ -15,6 +17,19 @@ using cli_test::run;
 #ifdef FLEXARM_OPTIMIZATION_HAS_COMPARE
 namespace {
 double number(const std::string& cell) { return std::strtod(cell.c_str(), nullptr); }
+
+/// sqrt(delta^2 + (delta'/omega)^2) after the move in the undamped mode (omega, gain) under levels[k] held over
+/// [k h, (k + 1) h): the exact response of each held step, summed in closed form (no quadrature, no library code).
+double held_residual(const std::vector<double>& levels, double h, double omega, double gain) {
+  const double T = static_cast<double>(levels.size()) * h;
+  double deflection = 0, rate = 0;
+  for (std::size_t k = 0; k < levels.size(); ++k) {
+    const double a = T - static_cast<double>(k) * h, b = a - h;  // time left after the step's start, its end
+    deflection += levels[k] * (std::cos(omega * b) - std::cos(omega * a)) / (omega * omega);
+    rate += levels[k] * (std::sin(omega * a) - std::sin(omega * b)) / omega;
+  }
+  return std::abs(gain) * std::hypot(deflection, rate / omega);
+}
 }  // namespace
 
 TEST_CASE("plan --profile min-time --family steps: the CSV of every plan, ending at rest at the found T") {
@@ -84,6 +99,34 @@ TEST_CASE("plan --profile min-time, robust: the residual within the tolerance at
     // +-5 % and +-10 % lie in the band: <= 5 % (+ 1e-6, the LP's active cuts); +-20 % lie outside, unbounded.
     if (std::abs(error) <= 0.15) CHECK(percent <= 5 * (1 + 1e-6));
   }
+  // The torque held over each period [t_k, t_k + 5 ms), as the plan's rigid rate in the JSON samples gives it
+  // (eq. (2): J theta'' = tau, so the level is J (theta'_(k+1) - theta'_k) / h), on every plant frequency omega over
+  // omega_i (1 +- 0.15): within 5 % of that plant's own unshaped envelope 4 tau_ref |phi_i'(0)| / omega^2. The grid
+  // is 5 times the LP's scan (0.04 rad of phase over the move between points, against 0.2); 1e-6 as above.
+  const std::vector<double> rate = document.at("samples").at("theta_dot").get<std::vector<double>>();
+  const double h = 1.0 / 200, T = document.at("plan").at("duration").get<double>();
+  const double J = document.at("model").at("total_inertia").get<double>();
+  std::vector<double> levels;
+  for (long k = 0; k < std::lround(T / h); ++k)
+    levels.push_back(J * (rate[static_cast<std::size_t>(k) + 1] - rate[static_cast<std::size_t>(k)]) / h);
+  const double reference = optimal.at("reference_torque").get<double>();
+  const auto& modes = document.at("model").at("modes");
+  REQUIRE(modes.size() == 3);
+  double worst_mode = 0;
+  for (const auto& mode : modes) {
+    const double nominal = mode.at("omega").get<double>(), gain = mode.at("input_gain").get<double>();
+    const int points = static_cast<int>(std::ceil(2 * 0.15 * nominal * T / 0.04));
+    double worst = 0;
+    for (int j = 0; j <= points; ++j) {
+      const double omega = nominal * (1 + 0.15 * (2.0 * j / points - 1));
+      const double envelope = 4 * reference * std::abs(gain) / (omega * omega);
+      worst = std::max(worst, held_residual(levels, h, omega, gain) / envelope);
+    }
+    INFO("mode " << mode.at("index") << ": worst " << worst << " of its own envelope over +-15 %");
+    CHECK(worst <= 0.05 * (1 + 1e-6));
+    worst_mode = std::max(worst_mode, worst);
+  }
+  CHECK(worst_mode >= 0.05 * 0.99);  // and the band binds somewhere (the cuts hold 99 % of it): it sets T
 }
 
 TEST_CASE("simulate --profile min-time: CVODE's independent integration ends at rest, the actuator limit is tau_max") {

@@ -63,11 +63,12 @@ TEST_CASE("compare at tau_max = 1 N m: every method within the limit, minimum ti
   CHECK(fastest < zvd);
   // The robust move keeps its band: within 5 % (+ the dense-scan margin) at 5 % and 10 % off.
   CHECK(find(comparison, ComparedMethod::robust_minimum_time).residual_at[1] <= 5 * (1 + 1e-6));
-  // The residual agrees with the independent quadrature of minimum_peak.hpp (the unshaped envelope by hand).
+  // The residual agrees with the independent quadrature of minimum_peak.hpp (the unshaped envelope by hand, on the
+  // perturbed plant's own frequency).
   const PiecewiseConstantTorque<double> shaped = shaped_bang_bang(paper_model(), kFinal, 1.0, ShaperType::zvd);
   const double omega = paper_model().frequencies()(0) * 1.2, gain = paper_model().input_gains()(0);
   const double amplitude = residual_amplitude(shaped, shaped.duration(), omega, gain, shaped.times());
-  const double envelope = 4 * std::abs(gain) / std::pow(paper_model().frequencies()(0), 2);
+  const double envelope = 4 * std::abs(gain) / (omega * omega);
   CHECK(residual_percent(paper_model().truncated(1), shaped, shaped.duration(), shaped.times(), 1.0, 0.2) ==
         Approx(100 * amplitude / envelope).epsilon(1e-9));
 }

@@ -19,19 +19,21 @@ namespace {
 using flexarm::testing::paper_model;
 const double kFinal = flexarm::testing::kQuarterTurn;
 
-/// The worst residual over e in [-band, band] (all modes off by e), on `points` frequencies per mode, as a fraction
-/// of the unshaped envelope 4 tau_ref |phi_i'(0)| / omega_i^2: Duhamel's integral of the plan's own torque
-/// (residual_vibration.hpp), not the LP's spectrum.
-double worst_in_band(const Plan<double>& plan, double band, double reference, int points) {
+/// The worst residual over e in [-band, band] (all modes off by e) as a fraction of the perturbed plant's own
+/// unshaped envelope 4 tau_ref |phi_i'(0)| / omega^2, omega = omega_i (1 + e): Duhamel's integral of the plan's own
+/// torque (residual_vibration.hpp), not the LP's spectrum, on a grid 5 times finer than the LP's scan of each band
+/// (0.2 rad of phase over the move between its points, at least 16: here 0.04 rad).
+double worst_in_band(const Plan<double>& plan, double band, double reference) {
   const auto& model = plan.model();
   const DuhamelQuadrature rule(plan.duration(), plan.breakpoints(), 400);
   const Eigen::VectorXd torque = rule.sample([&plan](double t) { return plan.torque(t); });
   double worst = 0;
   for (int i = 0; i < model.modes(); ++i) {
     const double nominal = model.frequencies()(i), gain = model.input_gains()(i);
-    const double envelope = 4 * reference * std::abs(gain) / (nominal * nominal);
+    const int points = 5 * std::max(static_cast<int>(std::ceil(2 * band * nominal * plan.duration() / 0.2)), 16);
     for (int j = 0; j <= points; ++j) {
       const double omega = nominal * (1 + band * (2.0 * j / points - 1));
+      const double envelope = 4 * reference * std::abs(gain) / (omega * omega);
       worst = std::max(worst, residual_amplitude(rule.spectrum(torque, omega), omega, gain) / envelope);
     }
   }
@@ -106,8 +108,7 @@ TEST_CASE("steps family, robust: every mode within V over the whole band", "[opt
     options.control_rate = 250;
     options.robustness = band;
     const MinimumPeakResult best = minimum_peak_plan(paper_model(), {0, kFinal, 2.0}, options);
-    // The LP scans 0.2 rad of phase over the move; here 2000 points a band (0.006 rad for the first mode).
-    const double worst = worst_in_band(best.plan, band.band, best.reference_torque, 2000);
+    const double worst = worst_in_band(best.plan, band.band, best.reference_torque);
     WARN("robust steps minimum peak " << best.peak << " N m, worst in band " << worst);
     CHECK(worst <= 0.05 * (1 + 1e-6));
     CHECK(best.residuals[2].percent <= 5 * (1 + 1e-6));  // -5 % and +5 % lie in the band
@@ -122,7 +123,7 @@ TEST_CASE("steps family, robust: every mode within V over the whole band", "[opt
       options.control_rate = rate;
       options.robustness = band;
       const MinimumTimeResult result = minimum_time_plan(paper_model(), {0, kFinal}, options);
-      const double worst = worst_in_band(result.best.plan, band.band, 1.0, 2000);
+      const double worst = worst_in_band(result.best.plan, band.band, 1.0);
       WARN("robust steps minimum time " << result.duration << " s, worst in band " << worst << ", "
                                         << result.lp_solves << " LPs");
       CHECK(worst <= 0.05 * (1 + 1e-6));

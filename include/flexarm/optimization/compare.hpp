@@ -7,9 +7,9 @@
 /// Residual vibration of mode i: the amplitude A_i = sqrt(delta_i^2 + (delta_i' / omega)^2) after the move, by the
 /// exact (Duhamel) response of the undamped mode, |phi_i'(0)| |int tau(t) e^(-i omega t) dt| / omega
 /// (residual_vibration.hpp, on 400 panels that end at every breakpoint: relative error ~1e-13). It is reported as a
-/// percentage of the envelope of what the unshaped rigid bang-bang under tau_ref leaves, 4 tau_ref |phi_i'(0)| /
-/// omega_i^2 (Singer-Seering's percentage vibration), worst mode; tau_ref = tau_max, or 4 J |dtheta| / T^2 for a
-/// given T. The model's damping is not used in the residual (the paper's arm is undamped).
+/// percentage of the envelope of what the unshaped rigid bang-bang under tau_ref leaves on the same plant,
+/// 4 tau_ref |phi_i'(0)| / omega^2 at the plant's own frequency omega = omega_i (1 + e) (unshaped_envelope():
+/// Singer-Seering's percentage vibration), worst mode; tau_ref = tau_max, or 4 J |dtheta| / T^2 for a given T. The model's damping is not used in the residual (the paper's arm is undamped).
 #pragma once
 
 #include <functional>

@@ -37,20 +37,37 @@ struct RestToRestAngles {
   RestToRest<double> with_duration(double duration) const { return {initial_angle, final_angle, duration}; }
 };
 
+/// The envelope of the residual the unshaped rigid bang-bang under tau_ref leaves in an undamped mode of frequency
+/// omega and input gain g, 4 tau_ref |g| / omega^2 (its residual is 4 tau_ref |g| sin^2(omega T_b / 4) / omega^2).
+/// Every residual percentage is measured against it at the plant's own frequency (the percentage vibration of
+/// input shaping): a plant off by e has the envelope 4 tau_ref |g| / (omega_i (1 + e))^2.
+inline double unshaped_envelope(double reference_torque, double gain, double omega) {
+  return 4 * reference_torque * (gain < 0 ? -gain : gain) / (omega * omega);
+}
+
 /// Frequency-robustness constraints (specified insensitivity) for every modelled mode i:
-/// residual amplitude sqrt(delta_i^2 + (delta_i'/omega)^2) after T <= tolerance[i] for a plant frequency omega
-/// at `samples` points evenly spread over omega_i (1 - band) .. omega_i (1 + band) (input gains unchanged).
+/// residual amplitude sqrt(delta_i^2 + (delta_i'/omega)^2) after T <= tolerance_at(i, omega_i, omega) for a plant
+/// frequency omega at `samples` points evenly spread over omega_i (1 - band) .. omega_i (1 + band) (input gains
+/// unchanged), and at the maxima the LP's scan finds between them.
 struct RobustnessBand {
   double band = 0.15;
   int samples = 9;
-  /// Per mode, in the units of the modal coordinate delta_i (see unshaped_bang_bang_tolerance()).
+  /// Per mode, at its nominal frequency, in the units of the modal coordinate delta_i (see
+  /// unshaped_bang_bang_tolerance()).
   std::vector<double> tolerance;
   /// When `tolerance` is empty: V in (0, 1), the tolerance as V x the unshaped rigid bang-bang's envelope
-  /// 4 tau_ref |phi_i'(0)| / omega_i^2 (tau_ref: tau_max for minimum time, the rigid floor 4 J |dtheta| / T^2 for
-  /// minimum peak), with the band B in (0, 0.5].
+  /// unshaped_envelope() (tau_ref: tau_max for minimum time, the rigid floor 4 J |dtheta| / T^2 for minimum peak),
+  /// with the band B in (0, 0.5].
   double fraction = 0;
   /// Sides of the inscribed polygon that bounds each complex amplitude (>= 4); its circumradius is the tolerance.
   int polygon = 12;
+
+  /// Mode i's bound on a plant of frequency omega: tolerance[i] (omega_i / omega)^2, the same fraction of that
+  /// plant's own envelope as tolerance[i] is of the nominal one.
+  double tolerance_at(int i, double nominal, double omega) const {
+    const double ratio = nominal / omega;
+    return tolerance[static_cast<std::size_t>(i)] * ratio * ratio;
+  }
 };
 
 /// fraction x 4 tau_max |phi_i'(0)| / omega_i^2: `fraction` of the envelope of the residual the unshaped rigid
@@ -96,7 +113,8 @@ enum class TorqueFamily {
 };
 
 /// The residual an optimal plan leaves when every plant frequency is off by `error` (relative), worst mode, as a
-/// percentage of the unshaped rigid bang-bang's envelope 4 tau_ref |phi_i'(0)| / omega_i^2 (compare.hpp).
+/// percentage of the perturbed plant's own unshaped envelope 4 tau_ref |phi_i'(0)| / (omega_i (1 + error))^2
+/// (unshaped_envelope(), compare.hpp).
 struct FrequencyResidual {
   double error = 0;
   double percent = 0;
