@@ -30,7 +30,8 @@ def cli_json(*arguments):
 
 
 def test_min_peak_steps_equals_the_tool(steps_plan):
-    arguments = ["plan", "--profile", "min-peak", "--family", "steps", "--time", "2", "--rate", str(RATE)]
+    # --modes 3: the fixture's model (the tool plans the modes up to a tenth of the rate by default: 4 at 500 Hz).
+    arguments = ["plan", "--profile", "min-peak", "--family", "steps", "--time", "2", "--rate", str(RATE), "--modes", "3"]
     table = run_cli(*arguments)
     t = np.arange(round(2.0 * RATE) + 1, dtype=np.float64) / RATE
     np.testing.assert_array_equal(t, table["t"])

@@ -1,5 +1,6 @@
 #include "arm_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -35,6 +36,23 @@ int model_modes(const ArmInput& input, std::optional<int> modes) {
     throw UsageError("--modes = " + std::to_string(*modes) + " is invalid: the identified model lists " +
                      std::to_string(listed) + " frequencies");
   return modes.value_or(listed);
+}
+
+int optimal_profile_modes(const ArmInput& input, std::optional<int> modes, double rate, int most) {
+  const int usual = model_modes(input, modes);
+  // Given --modes, an identified model (all its listed modes already) or a bad rate (its own error later): as usual.
+  const auto arm = physical_arm(input);
+  if (modes || !arm || !(std::isfinite(rate) && rate > 0)) return usual;
+  try {
+    const BeamModes<double> beam(*arm, std::max(most, 1));
+    int below = 0;
+    while (below < beam.count() && beam[below].frequency / kTwoPi <= rate / kOptimalSamplesPerPeriod) ++below;
+    return std::max(usual, below);
+  } catch (const InvalidInput&) {
+    return usual;  // the arm's own checks fail: build_model() names the field
+  } catch (const NumericalLimit&) {
+    return usual;  // as build_model() then reports for the usual count, or plans it
+  }
 }
 
 ArmModel build_model(const ArmInput& input, std::optional<int> modes) {

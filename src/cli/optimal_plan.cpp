@@ -1,5 +1,6 @@
 #include "optimal_plan.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -34,6 +35,12 @@ double rms_torque(const Plan<double>& plan) {
 }  // namespace
 
 bool is_optimal_profile(const std::string& profile) { return profile == "min-peak" || profile == "min-time"; }
+
+std::optional<int> planned_modes(const ArmInput& input, std::optional<int> modes, const PlanOptions& options) {
+  if (!is_optimal_profile(options.profile)) return modes;
+  const bool grid_lp = options.family == "smooth" && (options.rate_limit || options.band);
+  return optimal_profile_modes(input, modes, options.rate, grid_lp ? kMostGridLpModes : kMostOptimalModes);
+}
 
 void check_optimal_flags(const PlanOptions& options) {
   if (!is_optimal_profile(options.profile)) {
@@ -141,6 +148,37 @@ Plan<double> make_optimal_plan(const ModalModel<double>& model, const PlanOption
 #endif
 }
 
+void report_unplanned(const ArmInput& input, const Plan<double>& plan, OptimalReport& report) {
+  report.unplanned.clear();
+#ifdef FLEXARM_OPTIMIZATION_HAS_COMPARE
+  const int planned = plan.model().modes();
+  ArmInput undamped = input;
+  undamped.values.erase("damping");  // the residual the move leaves, whatever damping the plant then has
+  const int listed = input.identified() ? model_modes(input, std::nullopt) : planned + kReportedUnplannedModes;
+  const int modes = std::min(listed, planned + kReportedUnplannedModes);
+  if (modes <= planned) return;
+  std::optional<ModalModel<double>> built;
+  try {
+    built = build_model(undamped, modes).modal();
+  } catch (const Error&) {
+    return;  // modes the arm's data cannot give (too many to compute accurately): none to report
+  }
+  const ModalModel<double>& wider = *built;
+  const DuhamelQuadrature rule(plan.duration(), plan.breakpoints(), 400);
+  const Eigen::VectorXd torque = rule.sample([&plan](double t) { return plan.torque(t); });
+  for (int i = planned; i < modes; ++i) {
+    const double omega = wider.frequencies()(i), gain = wider.input_gains()(i);
+    const double amplitude = residual_amplitude(rule.spectrum(torque, omega), omega, gain);
+    report.unplanned.push_back(
+        {i + 1, omega / kTwoPi, amplitude,
+         100 * amplitude / flexarm::optimization::unshaped_envelope(report.reference_torque, gain, omega)});
+  }
+#else
+  (void)input;
+  (void)plan;
+#endif
+}
+
 std::string optimal_report_text(const OptimalReport& report) {
   std::string text = report.profile + ", " + report.family + " family";
   if (report.family == "steps") text += printf_string(" at %g Hz", report.control_rate);
@@ -159,6 +197,13 @@ std::string optimal_report_text(const OptimalReport& report) {
   text += "\n  (worst mode; the envelope of the unshaped rigid bang-bang's residual on the same plant,"
           " 4 tau_ref |phi_i'(0)| / (omega_i (1 + e))^2," +
           printf_string(" tau_ref = %.6g N m)\n", report.reference_torque);
+  if (!report.unplanned.empty()) {
+    text += "  unplanned modes (not cancelled; --modes to plan them), residual after the move:";
+    for (const UnplannedResidual& mode : report.unplanned)
+      text += "\n    mode " + std::to_string(mode.mode) + printf_string(" (%.4g Hz): ", mode.frequency_hz) +
+              printf_string("%.3g", mode.amplitude) + printf_string(" (%.3g %% of its unshaped envelope)", mode.percent);
+    text += "\n";
+  }
   return text;
 }
 
@@ -166,6 +211,12 @@ nlohmann::json optimal_report_json(const OptimalReport& report) {
   nlohmann::json residuals = nlohmann::json::array();
   for (const auto& [error, percent] : report.residuals)
     residuals.push_back({{"frequency_error", error}, {"percent", percent}});
+  nlohmann::json unplanned = nlohmann::json::array();
+  for (const UnplannedResidual& mode : report.unplanned)
+    unplanned.push_back({{"mode", mode.mode},
+                         {"frequency_hz", mode.frequency_hz},
+                         {"amplitude", mode.amplitude},
+                         {"percent", mode.percent}});
   const auto optional = [](const std::optional<double>& value) {
     return value ? nlohmann::json(*value) : nlohmann::json(nullptr);
   };
@@ -182,7 +233,8 @@ nlohmann::json optimal_report_json(const OptimalReport& report) {
           {"reference_torque", report.reference_torque},
           {"lp_solves", report.lp_solves},
           {"seconds", report.seconds},
-          {"residuals", residuals}};
+          {"residuals", residuals},
+          {"unplanned_modes", unplanned}};
 }
 
 }  // namespace flexarm::cli

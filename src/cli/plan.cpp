@@ -52,11 +52,12 @@ void run_plan(const CommonOptions& common, const PlanOptions& options) {
   check_optimal_flags(options);
   if (options.profile != "min-time") plan_times(options);  // a grid too large fails before any work
   const ArmInput input = load_arm(common.params_file, common.overrides);
-  const ArmModel model = build_model(input, common.modes);
+  const bool optimized = is_optimal_profile(options.profile);
+  const ArmModel model = build_model(input, planned_modes(input, common.modes, options));
   OptimalReport optimal;
   const Plan<double> plan = make_plan(model.modal(), options, &optimal);
+  if (optimized) report_unplanned(input, plan, optimal);
   const Table table = plan_table(plan, plan_times(plan.duration(), options.rate));
-  const bool optimized = is_optimal_profile(options.profile);
 
   std::unique_ptr<AtomicFile> plot;
   if (!common.plot.empty())

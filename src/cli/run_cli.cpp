@@ -62,7 +62,9 @@ void add_common(CLI::App& app, cli::CommonOptions& common, ParameterFlags& flags
     option->group("Arm parameters (override the file)");
     flags.options[key.name] = option;
   }
-  app.add_option("--modes", common.modes, "number of modes n_e (default 3; identified model: all listed)")
+  app.add_option("--modes", common.modes,
+                 "number of modes n_e (default 3; identified model: all listed; min-peak, min-time: every mode up to "
+                 "a tenth of --rate, at least 3)")
       ->check(CLI::Range(1, 64))->type_name("N");
   app.add_option("--format", common.format, format_help)->type_name("FORMAT");
   app.add_option("-o,--output", common.output, "output file, written atomically (default: standard output)")->type_name("FILE");

@@ -13,6 +13,7 @@
 #include "flexarm/simulation/simulator.hpp"
 #include "gnuplot.hpp"
 #include "arm_model.hpp"
+#include "optimal_plan.hpp"
 #include "output.hpp"
 #include "plan_sampling.hpp"
 #include "report.hpp"
@@ -207,7 +208,7 @@ void run_simulate(const CommonOptions& common, const PlanOptions& options, const
   check_output_path(common.plot);
   if (options.profile != "min-time") plan_times(options, sim.settle);  // a grid too large fails before any work
   const ArmInput input = load_arm(common.params_file, common.overrides);
-  const ArmModel model = build_model(input, common.modes);
+  const ArmModel model = build_model(input, planned_modes(input, common.modes, options));
   const Plan<double> plan = make_plan(model.modal(), options);
   const std::vector<double> times = plan_times(plan.duration(), options.rate, sim.settle);
 

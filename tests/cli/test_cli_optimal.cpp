@@ -1,7 +1,8 @@
 // flexarm plan and simulate --profile min-peak | min-time, end to end (the built binary): the CSV's columns and
 // grid as for every plan, at rest at the end, the JSON summary's residuals at +-5, 10, 20 %, the report beside the
-// output, the robust plan's torque over its whole band, and the plan on CVODE's independent integration. Steps
-// family at low rates: each run well under a second.
+// output, the robust plan's torque column over its whole band, the modes planned by default, the residual reported
+// for the modes above them, and the plan on CVODE's independent integration. Steps family at low rates: each run
+// well under a second.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -30,10 +31,17 @@ double held_residual(const std::vector<double>& levels, double h, double omega, 
   }
   return std::abs(gain) * std::hypot(deflection, rate / omega);
 }
+
+/// The number of entries of `modes` (the modal JSON's list) with f_i <= hertz.
+int modes_up_to(const nlohmann::json& modes, double hertz) {
+  int count = 0;
+  for (const auto& mode : modes) count += mode.at("frequency_hz").get<double>() <= hertz ? 1 : 0;
+  return count;
+}
 }  // namespace
 
 TEST_CASE("plan --profile min-time --family steps: the CSV of every plan, ending at rest at the found T") {
-  const auto result = run({"plan", "--profile", "min-time", "--torque-limit", "1", "--family", "steps"});
+  const auto result = run({"plan", "--profile", "min-time", "--torque-limit", "1", "--family", "steps", "--modes", "3"});
   REQUIRE(result.status == 0);
   const auto csv = parse_csv(result.out);
   const std::vector<std::string> header = {"t", "tau", "y", "theta", "theta_dot", "theta_c", "theta_c_dot", "y_tip",
@@ -111,7 +119,7 @@ TEST_CASE("plan --profile min-time, robust: the residual within the tolerance at
     levels.push_back(J * (rate[static_cast<std::size_t>(k) + 1] - rate[static_cast<std::size_t>(k)]) / h);
   const double reference = optimal.at("reference_torque").get<double>();
   const auto& modes = document.at("model").at("modes");
-  REQUIRE(modes.size() == 3);
+  REQUIRE(modes.size() == 3);  // 200 Hz: the default 3 (a tenth of the rate, 20 Hz, holds 2)
   double worst_mode = 0;
   for (const auto& mode : modes) {
     const double nominal = mode.at("omega").get<double>(), gain = mode.at("input_gain").get<double>();
@@ -127,6 +135,64 @@ TEST_CASE("plan --profile min-time, robust: the residual within the tolerance at
     worst_mode = std::max(worst_mode, worst);
   }
   CHECK(worst_mode >= 0.05 * 0.99);  // and the band binds somewhere (the cuts hold 99 % of it): it sets T
+}
+
+TEST_CASE("plan --profile min-time: every beam mode up to a tenth of the rate planned by default, --modes honoured") {
+  const auto listed = nlohmann::json::parse(run({"modes", "--modes", "12", "--format", "json"}).out);
+  const auto& beam = listed.at("model").at("modes");
+  for (const double rate : {200.0, 1000.0}) {
+    const std::string hertz = std::to_string(static_cast<int>(rate));
+    const auto result = run({"plan", "--profile", "min-time", "--torque-limit", "1", "--rate", hertz, "--format", "json"});
+    REQUIRE(result.status == 0);
+    const auto document = nlohmann::json::parse(result.out);
+    // Never fewer than the 3 the other profiles plan; at 1 kHz the 6 modes up to 100 Hz (84.6 Hz the 6th).
+    const int expected = std::max(3, modes_up_to(beam, rate / 10));
+    CHECK(expected == (rate == 1000 ? 6 : 3));
+    CHECK(static_cast<int>(document.at("model").at("modes").size()) == expected);
+    const auto& unplanned = document.at("plan").at("optimal").at("unplanned_modes");
+    REQUIRE(unplanned.size() == 3);
+    CHECK(unplanned[0].at("mode").get<int>() == expected + 1);
+  }
+  const auto given = nlohmann::json::parse(
+      run({"plan", "--profile", "min-time", "--torque-limit", "1", "--modes", "4", "--format", "json"}).out);
+  CHECK(given.at("model").at("modes").size() == 4);
+  CHECK(given.at("plan").at("optimal").at("unplanned_modes")[0].at("mode").get<int>() == 5);
+}
+
+TEST_CASE("plan --profile min-time: the residual reported in the unplanned modes is CVODE's on a wider plant") {
+  const auto plan = nlohmann::json::parse(run({"plan", "--profile", "min-time", "--torque-limit", "1", "--rate", "500",
+                                               "--modes", "3", "--format", "json"})
+                                              .out);
+  const auto& unplanned = plan.at("plan").at("optimal").at("unplanned_modes");
+  REQUIRE(unplanned.size() == 3);
+  const auto simulated = run({"simulate", "--profile", "min-time", "--torque-limit", "1", "--rate", "500", "--modes",
+                              "3", "--plant-modes", "6", "--settle", "0.02"});
+  REQUIRE(simulated.status == 0);
+  const auto csv = parse_csv(simulated.out);
+  const auto wide = nlohmann::json::parse(run({"modes", "--modes", "6", "--format", "json"}).out).at("model").at("modes");
+  const auto& last = csv.rows.back();
+  const auto column = [&](const std::string& name) {
+    const auto at = std::find(csv.header.begin(), csv.header.end(), name);
+    REQUIRE(at != csv.header.end());
+    return number(last[static_cast<std::size_t>(at - csv.header.begin())]);
+  };
+  for (int k = 0; k < 3; ++k) {
+    const auto& reported = unplanned[static_cast<std::size_t>(k)];
+    const int mode = reported.at("mode").get<int>();
+    REQUIRE(mode == 4 + k);
+    const auto& data = wide[static_cast<std::size_t>(mode - 1)];
+    const double omega = data.at("omega").get<double>(), gain = data.at("input_gain").get<double>();
+    // The undamped mode's amplitude is constant after the move: the plant's at its last sample, by CVODE (rtol 1e-10;
+    // its global error on this undamped plant, ~1e-9 of the 0.017 peak deflection, is < 1e-4 of these amplitudes,
+    // >= 5e-5).
+    const double amplitude = std::hypot(column("delta_" + std::to_string(mode)),
+                                        column("delta_dot_" + std::to_string(mode)) / omega);
+    INFO("mode " << mode << ": reported " << reported.at("amplitude").get<double>() << ", CVODE " << amplitude);
+    CHECK(reported.at("amplitude").get<double>() == Approx(amplitude).epsilon(1e-4));
+    // As a percentage of the mode's unshaped envelope under tau_ref = tau_max = 1 N m.
+    CHECK(reported.at("percent").get<double>() ==
+          Approx(100 * amplitude / (4 * std::abs(gain) / (omega * omega))).epsilon(1e-4));
+  }
 }
 
 TEST_CASE("simulate --profile min-time: CVODE's independent integration ends at rest, the actuator limit is tau_max") {
