@@ -107,16 +107,15 @@ TEST_CASE("plan --profile min-time, robust: the residual within the tolerance at
     // +-5 % and +-10 % lie in the band: <= 5 % (+ 1e-6, the LP's active cuts); +-20 % lie outside, unbounded.
     if (std::abs(error) <= 0.15) CHECK(percent <= 5 * (1 + 1e-6));
   }
-  // The torque held over each period [t_k, t_k + 5 ms), as the plan's rigid rate in the JSON samples gives it
-  // (eq. (2): J theta'' = tau, so the level is J (theta'_(k+1) - theta'_k) / h), on every plant frequency omega over
-  // omega_i (1 +- 0.15): within 5 % of that plant's own unshaped envelope 4 tau_ref |phi_i'(0)| / omega^2. The grid
-  // is 5 times the LP's scan (0.04 rad of phase over the move between points, against 0.2); 1e-6 as above.
-  const std::vector<double> rate = document.at("samples").at("theta_dot").get<std::vector<double>>();
+  // The JSON's tau held over each period [t_k, t_k + 5 ms), as a controller applies it (the last sample, at T, is
+  // the rest after the move), on every plant frequency omega over omega_i (1 +- 0.15): within 5 % of that plant's
+  // own unshaped envelope 4 tau_ref |phi_i'(0)| / omega^2. The grid is 5 times the LP's scan (0.04 rad of phase over
+  // the move between points, against 0.2); 1e-6 as above.
+  std::vector<double> levels = document.at("samples").at("tau").get<std::vector<double>>();
   const double h = 1.0 / 200, T = document.at("plan").at("duration").get<double>();
-  const double J = document.at("model").at("total_inertia").get<double>();
-  std::vector<double> levels;
-  for (long k = 0; k < std::lround(T / h); ++k)
-    levels.push_back(J * (rate[static_cast<std::size_t>(k) + 1] - rate[static_cast<std::size_t>(k)]) / h);
+  REQUIRE(static_cast<long>(levels.size()) == std::lround(T / h) + 1);
+  CHECK(levels.back() == 0);
+  levels.pop_back();
   const double reference = optimal.at("reference_torque").get<double>();
   const auto& modes = document.at("model").at("modes");
   REQUIRE(modes.size() == 3);  // 200 Hz: the default 3 (a tenth of the rate, 20 Hz, holds 2)
