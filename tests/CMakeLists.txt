@@ -34,6 +34,11 @@ foreach(part simulation optimization identification cli)
   endif()
 endforeach()
 
+# The two-link arm (model, simulator, planner) needs the simulator.
+if(TARGET flexarm_simulation)
+  add_subdirectory(two_link)
+endif()
+
 add_subdirectory(install)
 
 # flexarm/modal_model.hpp needs Eigen alone (code given identified data takes neither Boost nor the beam modes):

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "flexarm/error.hpp"
+#include "sampled_run.hpp"
 
 namespace flexarm::simulation {
 namespace {
@@ -111,28 +112,7 @@ class Plant {
 void validate(const ModalModel<double>& plant, const TorqueLaw& law, const ArmState<double>& initial,
               const std::vector<double>& times, const SimulationOptions& options) {
   if (!law) throw InvalidInput("law", "law is empty: allowed a callable torque law");
-  if (times.empty()) detail::throw_size("sample_times", 0, "at least 1 time");
-  for (std::size_t k = 0; k < times.size(); ++k) {
-    const std::string field = "sample_times[" + std::to_string(k) + "]";
-    detail::require(std::isfinite(times[k]), field, times[k], "a finite time");
-    if (k > 0)
-      detail::require(times[k] > times[k - 1], field, times[k],
-                      "a time > sample_times[" + std::to_string(k - 1) + "] = " + detail::format_value(times[k - 1]) +
-                          " (strictly increasing)");
-  }
-  detail::require(std::isfinite(options.relative_tolerance) && options.relative_tolerance > 0, "relative_tolerance",
-                  options.relative_tolerance, "a finite value > 0");
-  detail::require(std::isfinite(options.absolute_tolerance) && options.absolute_tolerance > 0, "absolute_tolerance",
-                  options.absolute_tolerance, "a finite value > 0");
-  detail::require(options.max_steps >= 1, "max_steps", options.max_steps, "at least 1");
-  detail::require(std::isfinite(options.max_step) && options.max_step >= 0, "max_step", options.max_step,
-                  "a finite value >= 0 (0: no limit)");
-  if (options.torque_limit)
-    detail::require(std::isfinite(*options.torque_limit) && *options.torque_limit > 0, "torque_limit",
-                    *options.torque_limit, "a finite value > 0");
-  for (std::size_t k = 0; k < options.breakpoints.size(); ++k)
-    detail::require(std::isfinite(options.breakpoints[k]), "breakpoints[" + std::to_string(k) + "]",
-                    options.breakpoints[k], "a finite time");
+  sampling::validate_sampling(times, options);
   const Eigen::Index n = plant.modes();
   const std::string sizes = "0 (zero) or " + std::to_string(n) + " (the plant's mode count)";
   auto check_vector = [&](const std::string& field, const Eigen::VectorXd& v) {
@@ -144,12 +124,6 @@ void validate(const ModalModel<double>& plant, const TorqueLaw& law, const ArmSt
   check_vector("initial.deflection_rate", initial.deflection_rate);
   detail::require(std::isfinite(initial.angle), "initial.angle", initial.angle, "a finite value");
   detail::require(std::isfinite(initial.angle_rate), "initial.angle_rate", initial.angle_rate, "a finite value");
-}
-
-// Whether CVODE can integrate from a to b: it refuses an interval under 2 rounding errors of the times
-// (CV_TOO_CLOSE); 16 leaves a margin for the times it computes itself.
-bool apart(double a, double b) {
-  return std::abs(b - a) > 16 * std::numeric_limits<double>::epsilon() * std::max(std::abs(a), std::abs(b));
 }
 
 }  // namespace
@@ -166,60 +140,14 @@ SimulationResult simulate(const ModalModel<double>& plant, const TorqueLaw& law,
   if (initial.deflection.size()) x0.segment(1, n) = initial.deflection;
   if (initial.deflection_rate.size()) x0.tail(n) = initial.deflection_rate;
 
-  const double t0 = sample_times.front(), t_end = sample_times.back();
-  std::vector<double> breaks;
-  for (double b : options.breakpoints)
-    if (b > t0 && b < t_end) breaks.push_back(b);
-  std::sort(breaks.begin(), breaks.end());
-  breaks.push_back(t_end);  // the last stop: CVODE never steps past the end of the run
-  // Times a few rounding errors apart are one time to CVODE (CV_TOO_CLOSE): one stop for each such group.
-  breaks.erase(std::unique(breaks.begin(), breaks.end(), [](double a, double b) { return !apart(a, b); }),
-               breaks.end());
-  breaks.back() = t_end;
-
-  Cvode::Settings settings;
-  settings.relative_tolerance = options.relative_tolerance;
-  settings.absolute_tolerance = options.absolute_tolerance;
-  settings.method = options.method;
-  settings.max_steps = options.max_steps;
-  settings.max_step = options.max_step;
-  Cvode integrator(
-      system.size(),
-      // Eigen::Ref is a view, passed by value as Eigen documents for writable arguments.
-      [&system](double t, const Cvode::ConstVectorRef& x,
-                Eigen::Ref<Eigen::VectorXd> xdot) {  // NOLINT(performance-unnecessary-value-param)
-        system.rhs(t, x, xdot);
-      },
-      [&system](double t, const Cvode::ConstVectorRef& x,
-                Eigen::Ref<Eigen::MatrixXd> jac) {  // NOLINT(performance-unnecessary-value-param)
-        system.jacobian(t, x, jac);
-      },
-      settings);
+  Cvode integrator = sampling::make_integrator(system, options);
 
   SimulationResult result;
   result.samples.reserve(sample_times.size());
-  result.samples.push_back(system.sample(t0, x0, plant));
-
-  if (sample_times.size() > 1) {
-    integrator.initialize(t0, x0);
-    std::size_t next_break = 0;
-    integrator.set_stop_time(breaks[next_break]);
-    for (std::size_t k = 1; k < sample_times.size(); ++k) {
-      const double target = sample_times[k];
-      // Cross every breakpoint up to the target: stop exactly there, restart with a fresh history.
-      while (next_break + 1 < breaks.size() && breaks[next_break] <= target) {
-        const double b = breaks[next_break];
-        if (apart(integrator.time(), b)) integrator.advance(b);
-        const Eigen::VectorXd state = integrator.state();
-        integrator.initialize(b, state);
-        ++next_break;
-        integrator.set_stop_time(breaks[next_break]);
-      }
-      // A target a few rounding errors past the state (a breakpoint next to a sample time) is that state.
-      if (target > integrator.time() && apart(integrator.time(), target)) integrator.advance(target);
-      result.samples.push_back(system.sample(target, integrator.state(), plant));
-    }
-  }
+  sampling::run_sampled(integrator, x0, sample_times, options.breakpoints,
+                      [&](double t, const Eigen::Ref<const Eigen::VectorXd>& x) {
+                        result.samples.push_back(system.sample(t, x, plant));
+                      });
 
   for (const auto& s : result.samples) result.saturated_samples += s.torque_saturated ? 1 : 0;
   result.statistics = integrator.stats();

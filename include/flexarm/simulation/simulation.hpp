@@ -8,3 +8,4 @@
 #include "flexarm/simulation/laws.hpp"
 #include "flexarm/simulation/residual.hpp"
 #include "flexarm/simulation/simulator.hpp"
+#include "flexarm/simulation/two_link_simulator.hpp"
