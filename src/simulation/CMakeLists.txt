@@ -2,7 +2,7 @@
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
 
 add_library(flexarm_simulation STATIC cvode.cpp simulator.cpp residual.cpp laws.cpp sampled_run.cpp
-                                      two_link_simulator.cpp)
+                                      two_link_simulator.cpp two_link_laws.cpp)
 add_library(flexarm::simulation ALIAS flexarm_simulation)
 set_target_properties(flexarm_simulation PROPERTIES EXPORT_NAME simulation POSITION_INDEPENDENT_CODE ON)
 target_compile_features(flexarm_simulation PUBLIC cxx_std_17)

@@ -9,3 +9,4 @@
 #include "flexarm/simulation/residual.hpp"
 #include "flexarm/simulation/simulator.hpp"
 #include "flexarm/simulation/two_link_simulator.hpp"
+#include "flexarm/simulation/two_link_laws.hpp"

@@ -115,12 +115,12 @@ class TwoLinkModel {
   /// (T3) M(q): M11 = A + J2 + 2 g, M12 = J2 + g, M22 = J2, M1d = w + l1 cos(theta2) v, M2d = w, Mdd = I, with
   /// g = l1 (s2 cos theta2 - (v . delta) sin theta2).
   Matrix mass_matrix(const Vector& q) const {
-    const Scalar c = cos_(q(1)), g = coupling(q);
+    const Couplings k = couplings(q(1), linear_momenta_.dot(q.tail(modes())), 0, Vector2::Zero());
     Matrix m = Matrix::Identity(size(), size());
-    m(0, 0) = shoulder_inertia_ + forearm_inertia_ + 2 * g;
-    m(0, 1) = m(1, 0) = forearm_inertia_ + g;
+    m(0, 0) = shoulder_inertia_ + forearm_inertia_ + 2 * k.g;
+    m(0, 1) = m(1, 0) = forearm_inertia_ + k.g;
     m(1, 1) = forearm_inertia_;
-    const Vector shoulder_row = angular_momenta_ + l1_ * c * linear_momenta_;
+    const Vector shoulder_row = angular_momenta_ + l1_ * k.cos * linear_momenta_;
     m.block(0, 2, 1, modes()) = shoulder_row.transpose();
     m.block(2, 0, modes(), 1) = shoulder_row;
     m.block(1, 2, 1, modes()) = angular_momenta_.transpose();
@@ -132,22 +132,49 @@ class TwoLinkModel {
   ///   c1 = g_2 theta2' (2 theta1' + theta2') - 2 l1 sin(theta2) (v . delta') (theta1' + theta2'),
   ///   c2 = -g_2 theta1'^2,   c_d = l1 sin(theta2) theta1'^2 v,   g_2 = dg/dtheta2 = -l1 (s2 sin + (v . delta) cos).
   Vector velocity_terms(const Vector& q, const Vector& qdot) const {
-    const Scalar s = sin_(q(1)), c = cos_(q(1));
-    const Scalar dg = -l1_ * (forearm_moment_ * s + linear_momenta_.dot(q.tail(modes())) * c);
-    const Scalar w1 = qdot(0), w2 = qdot(1);
+    const Couplings k = couplings(q(1), linear_momenta_.dot(q.tail(modes())), linear_momenta_.dot(qdot.tail(modes())),
+                                  qdot.head(2));
     Vector terms(size());
-    terms(0) = dg * w2 * (2 * w1 + w2) - 2 * l1_ * s * linear_momenta_.dot(qdot.tail(modes())) * (w1 + w2);
-    terms(1) = -dg * w1 * w1;
-    terms.tail(modes()) = (l1_ * s * w1 * w1) * linear_momenta_;
+    terms(0) = k.c1;
+    terms(1) = k.c2;
+    terms.tail(modes()) = k.cd * linear_momenta_;
     return terms;
+  }
+
+  /// The torques and delta'' that (T5) gives for the joints' accelerations theta'' in the state (theta, theta',
+  /// delta, delta'): the inverse dynamics of the underactuated arm, its modal rows solved for delta'' with tau2
+  /// from the elbow's row, (I - phi'(0) w^T) delta'' = r (Sherman-Morrison: w = 0 for hub-pinned modes).
+  /// With `linearized_elbow`, the same for (T5) linearised at rest at that elbow angle (M there, c = 0).
+  struct InverseDynamics {
+    Vector2 torque;
+    Vector deflection_acceleration;
+  };
+  InverseDynamics inverse_dynamics(const Vector2& angles, const Vector2& rates, const Vector2& accelerations,
+                                   const Vector& deflection, const Vector& deflection_rate,
+                                   const std::optional<Scalar>& linearized_elbow = std::nullopt) const {
+    const bool linear = linearized_elbow.has_value();
+    const Couplings k = linear ? couplings(*linearized_elbow, 0, 0, Vector2::Zero())
+                               : couplings(angles(1), linear_momenta_.dot(deflection),
+                                           linear_momenta_.dot(deflection_rate), rates);
+    const Scalar elbow_rigid = (forearm_inertia_ + k.g) * accelerations(0) + forearm_inertia_ * accelerations(1) + k.c2;
+    const Vector shoulder_row = angular_momenta_ + l1_ * k.cos * linear_momenta_;
+    const Vector r = (input_gains_ * elbow_rigid - shoulder_row * accelerations(0) - angular_momenta_ * accelerations(1) -
+                      k.cd * linear_momenta_)
+                         .eval() -
+                     elastic_and_damping_forces_of(deflection, deflection_rate);
+    InverseDynamics result;
+    result.deflection_acceleration = r + input_gains_ * (angular_momenta_.dot(r) / (1 - angular_momenta_.dot(input_gains_)));
+    result.torque(1) = elbow_rigid + angular_momenta_.dot(result.deflection_acceleration);
+    result.torque(0) = (shoulder_inertia_ + forearm_inertia_ + 2 * k.g) * accelerations(0) +
+                       (forearm_inertia_ + k.g) * accelerations(1) + shoulder_row.dot(result.deflection_acceleration) +
+                       k.c1;
+    return result;
   }
 
   /// K q + D q' (T5): omega_i^2 delta_i + 2 zeta_i omega_i delta_i' in the modal rows, zero in the joints'.
   Vector elastic_and_damping_forces(const Vector& q, const Vector& qdot) const {
     Vector forces = Vector::Zero(size());
-    forces.tail(modes()) = (frequencies_.array().square() * q.tail(modes()).array() +
-                            2 * damping_.array() * frequencies_.array() * qdot.tail(modes()).array())
-                               .matrix();
+    forces.tail(modes()) = elastic_and_damping_forces_of(q.tail(modes()), qdot.tail(modes()));
     return forces;
   }
 
@@ -218,9 +245,20 @@ class TwoLinkModel {
         detail::throw_invalid("damping[" + std::to_string(i + 1) + "]", damping_(i), "[0, 1)");
   }
 
-  // g(q) = l1 (s2 cos theta2 - (v . delta) sin theta2), the coupling of (T3).
-  Scalar coupling(const Vector& q) const {
-    return l1_ * (forearm_moment_ * cos_(q(1)) - linear_momenta_.dot(q.tail(modes())) * sin_(q(1)));
+  // The configuration-dependent scalars of (T3)-(T4) at elbow angle theta2, v . delta, v . delta' and the joint rates.
+  struct Couplings {
+    Scalar cos, g, c1, c2, cd;  // cos theta2, g, c1, c2 and c_d / v
+  };
+  Couplings couplings(const Scalar& theta2, const Scalar& v_delta, const Scalar& v_delta_rate, const Vector2& rates) const {
+    const Scalar s = sin_(theta2), c = cos_(theta2), w1 = rates(0), w2 = rates(1);
+    const Scalar g = l1_ * (forearm_moment_ * c - v_delta * s);
+    const Scalar dg = -l1_ * (forearm_moment_ * s + v_delta * c);  // g_2 = dg/dtheta2
+    return {c, g, dg * w2 * (2 * w1 + w2) - 2 * l1_ * s * v_delta_rate * (w1 + w2), -dg * w1 * w1, l1_ * s * w1 * w1};
+  }
+  Vector elastic_and_damping_forces_of(const Vector& delta, const Vector& delta_rate) const {
+    return (frequencies_.array().square() * delta.array() +
+            2 * damping_.array() * frequencies_.array() * delta_rate.array())
+        .matrix();
   }
   static Scalar cos_(const Scalar& x) {
     using std::cos;
