@@ -135,3 +135,43 @@ TEST_CASE("two-link plan: bad input names the field, its value and the range") {
   CHECK_THROWS_MATCHES(TwoLinkParameters<double>(data), flexarm::InvalidInput,
                        Catch::Matchers::Message("upper_arm_length = 0 is invalid: allowed a finite value > 0"));
 }
+
+TEST_CASE("two-link plan under eq. (15) joint by joint: the linearised plan's vibration against the nonlinear one's",
+          "[figures]") {
+  const auto model = TwoLinkModel<double>::from_arm(laboratory_two_link_arm<double>(), 2);
+  const auto move = move_of(0, 0, 90, 90, 2);
+  const Eigen::Vector2d kp(40, 10), kd(8, 1);
+  SimulationOptions options;
+  options.breakpoints = {move.duration};
+  const auto after_end = [&](const TwoLinkPlan<double>& plan) {
+    const auto run = simulate_two_link(model, two_link_pd_feedforward_law(plan, model, kp, kd),
+                                       TwoLinkState<double>::rest(move.initial_angles, 2), uniform_times(0, 3, 300),
+                                       options);
+    double peak_after = 0, peak_during = 0, angle_error = 0;
+    for (const auto& s : run.samples) {
+      const double amplitude = s.deflection.cwiseAbs().maxCoeff();
+      if (s.time <= move.duration) {
+        peak_during = std::max(peak_during, amplitude);
+        continue;
+      }
+      peak_after = std::max(peak_after, amplitude);
+      angle_error = std::max(angle_error, (s.angles - move.final_angles).cwiseAbs().maxCoeff());
+    }
+    return std::array<double, 2>{peak_after / peak_during, angle_error};
+  };
+  const auto nonlinear = after_end(plan_two_link_rest_to_rest(model, move));
+  const auto linear = after_end(plan_two_link_rest_to_rest(model, move, TwoLinkPlanOptions<double>{1e-11, 25, true}));
+  INFO("after T, largest deflection over the peak during the move / largest joint error: nonlinear plan "
+       << nonlinear[0] << " / " << nonlinear[1] << " rad, linearised plan " << linear[0] << " / " << linear[1] << " rad");
+  // On the plan the PD terms are zero: the nonlinear plan stays at rest to the integration floor (rtol 1e-10).
+  CHECK(nonlinear[0] < 1e-6);
+  CHECK(nonlinear[1] < 1e-6);
+  CHECK(linear[0] > 1e3 * nonlinear[0]);
+}
+
+TEST_CASE("two-link eq. (15) law: gains must be finite and > 0") {
+  const auto model = TwoLinkModel<double>::from_arm(laboratory_two_link_arm<double>(), 2);
+  const auto plan = plan_two_link_rest_to_rest(model, move_of(0, 0, 10, 10, 1));
+  CHECK_THROWS_WITH(two_link_pd_feedforward_law(plan, model, Eigen::Vector2d(1, -2), Eigen::Vector2d(1, 1)),
+                    "kp[2] = -2 is invalid: allowed a finite value > 0");
+}
