@@ -121,13 +121,14 @@ TEST_CASE("two-link simulator: no torque, no damping: the energy T + V stays con
 TEST_CASE("two-link model linearised at a fixed elbow angle: frequencies of a finite-element model of the whole arm") {
   const auto arm = laboratory_two_link_arm<double>();
   const double theta2 = GENERATE(0.0, 1.0, 2.5);
-  // Both discretisations converge from above: 30 hub-pinned modes and 240 Hermite elements put the first three
-  // frequencies within 1e-6 of each other (measured: docs/two_link.md).
+  // 30 hub-pinned modes have converged to 1e-8 (10 modes give the same to 4e-9); the elements converge as h^4
+  // (30 -> 60 elements: 16x) to ~2e-8 at 120, beyond which the rounding of the generalised eigenproblem (stiffness
+  // ~EI/h^3 against masses ~rho h) grows back: measured agreement 2e-8, checked to 1e-7 (docs/two_link.md).
   const Eigen::VectorXd model = model_frequencies(TwoLinkModel<double>::from_arm(arm, 30), theta2);
-  const Eigen::VectorXd fem = finite_element_frequencies(arm, theta2, 240);
+  const Eigen::VectorXd fem = finite_element_frequencies(arm, theta2, 120);
   for (int i = 0; i < 3; ++i) {
     INFO("theta2 = " << theta2 << ", mode " << i + 1 << ": model " << model(i) << ", FEM " << fem(i) << " rad/s");
-    CHECK(std::abs(model(i) - fem(i)) < 1e-6 * fem(i));
+    CHECK(std::abs(model(i) - fem(i)) < 1e-7 * fem(i));
   }
 }
 
