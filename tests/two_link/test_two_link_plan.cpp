@@ -112,11 +112,13 @@ TEST_CASE("two-link plan: the end residual against T and against the elbow's sta
 
 TEST_CASE("two-link plan: where Newton fails it says so, and never returns a plan that is not at rest") {
   const auto model = TwoLinkModel<double>::from_arm(laboratory_two_link_arm<double>(), 2);
-  // 180 deg at both joints in 0.15 s: the centrifugal terms dwarf the profiles' reach.
-  const auto move = move_of(0, 0, 180, 180, 0.15);
-  CHECK_THROWS_AS(plan_two_link_rest_to_rest(model, move), flexarm::NumericalLimit);
-  CHECK_THROWS_WITH(plan_two_link_rest_to_rest(model, move),
-                    Catch::Matchers::Contains("did not bring the forearm's modes to rest at T = 0.15 s"));
+  // 180 deg at both joints in 0.25 s takes Newton 6 iterations (docs/two_link.md): capped at 2, it must say so.
+  const auto move = move_of(0, 0, 180, 180, 0.25);
+  TwoLinkPlanOptions<double> options;
+  options.max_iterations = 2;
+  CHECK_THROWS_AS(plan_two_link_rest_to_rest(model, move, options), flexarm::NumericalLimit);
+  CHECK_THROWS_WITH(plan_two_link_rest_to_rest(model, move, options),
+                    Catch::Matchers::Contains("did not bring the forearm's modes to rest at T = 0.25 s after 2 iterations"));
 }
 
 TEST_CASE("two-link plan: bad input names the field, its value and the range") {
