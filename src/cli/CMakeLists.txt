@@ -17,7 +17,7 @@ find_package(nlohmann_json 3.2 REQUIRED)
 add_library(flexarm_cli_lib STATIC
   parameters.cpp arm_model.cpp instantiations.cpp table.cpp output.cpp gnuplot.cpp report.cpp plan_sampling.cpp optimal_plan.cpp
   commands.cpp modes.cpp plan.cpp simulate.cpp figures.cpp run_cli.cpp
-  csv_input.cpp identification_flags.cpp excite.cpp identify.cpp identify_report.cpp)
+  csv_input.cpp identification_flags.cpp excite.cpp identify.cpp identify_report.cpp two_link_file.cpp two_link_command.cpp)
 # Position independent: the Python module (python/) links its parameter-file reader.
 set_target_properties(flexarm_cli_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(flexarm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

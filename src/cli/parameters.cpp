@@ -13,6 +13,7 @@
 #include <sys/stat.h>
 
 #include "cli_error.hpp"
+#include "yaml_numbers.hpp"
 #include "flexarm/error.hpp"
 
 namespace flexarm::cli {
@@ -86,8 +87,6 @@ void ArmInput::set_from_flag(const std::string& key, std::vector<double> numbers
   values[key] = ParameterValue{std::move(numbers), true, flag_of_key(key)};
 }
 
-namespace {
-
 std::string located(const std::string& path, const YAML::Mark& mark) {
   if (mark.is_null()) return path;
   return path + ":" + std::to_string(mark.line + 1);
@@ -112,9 +111,7 @@ double number_of(const YAML::Node& node, const std::string& where, const std::st
   return value;
 }
 
-}  // namespace
-
-ArmInput read_parameter_file(const std::string& path) {
+std::string read_parameter_text(const std::string& path) {
   struct stat info {};
   if (::stat(path.c_str(), &info) != 0)
     throw Failure("cannot read parameter file '" + path + "': " + std::strerror(errno));
@@ -124,8 +121,10 @@ ArmInput read_parameter_file(const std::string& path) {
   std::stringstream buffer;
   buffer << stream.rdbuf();
   if (stream.bad()) throw Failure("cannot read parameter file '" + path + "': read error");
-  return parse_parameters(buffer.str(), path);
+  return buffer.str();
 }
+
+ArmInput read_parameter_file(const std::string& path) { return parse_parameters(read_parameter_text(path), path); }
 
 ArmInput parse_parameters(const std::string& text, const std::string& path) {
   YAML::Node root;
@@ -147,6 +146,8 @@ ArmInput parse_parameters(const std::string& text, const std::string& path) {
     if (!entry.first.IsScalar()) throw Failure(where + ": a key must be a plain name");
     const std::string name = entry.first.Scalar();
     const KeySpec* key = find_key(name);
+    if (name == "links")
+      throw Failure(where + ": a two-link arm (links:), which only flexarm plan and simulate take (docs/two_link.md)");
     if (!key) throw Failure(where + ": unknown key '" + name + "' (did you mean '" + nearest(name, names) + "'?)");
     if (input.has(name)) throw Failure(where + ": key '" + name + "' appears twice");
     const YAML::Node& node = entry.second;

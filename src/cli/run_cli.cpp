@@ -15,6 +15,8 @@
 #include "commands.hpp"
 #include "compare_command.hpp"
 #include "identification_commands.hpp"
+#include "two_link_command.hpp"
+#include "two_link_file.hpp"
 #include "version.hpp"
 
 namespace cli = flexarm::cli;
@@ -72,8 +74,10 @@ void add_common(CLI::App& app, cli::CommonOptions& common, ParameterFlags& flags
 void add_plan_options(CLI::App& app, cli::PlanOptions& plan) {
   app.add_option("--time", plan.time, "duration T [s] (default 2; min-time finds it)")
       ->check(positive)->type_name("T")->each([&plan](const std::string&) { plan.time_given = true; });
-  app.add_option("--from", plan.from_deg, "initial angle [deg] (default 0)")->type_name("DEG");
-  app.add_option("--to", plan.to_deg, "final angle [deg] (default 90)")->type_name("DEG");
+  app.add_option("--from", plan.from_angles, "initial angle [deg] (default 0); a two-link arm: shoulder,elbow (0,0)")
+      ->delimiter(',')->type_name("DEG");
+  app.add_option("--to", plan.to_angles, "final angle [deg] (default 90); a two-link arm: shoulder,elbow (90,90)")
+      ->delimiter(',')->type_name("DEG");
   app.add_option("--degree", plan.degree, "degree of the design-output polynomial, odd (default 4 m n_e + 7: 19 for n_e = 3)")
       ->type_name("D");
   app.add_option("--robust", plan.robust, "robust order m: each mode factor raised to m (1, 2 or 3; default 1)")
@@ -198,7 +202,10 @@ const Subcommand kSubcommands[] = {
            ->check(positive)->group("Optimal profiles (min-peak, min-time: docs/optimal_profiles.md)")->type_name("TAU");
        add_export_options(app, line.plan);
      },
-     [](const CommandLine& line) { cli::run_plan(line.common, line.plan); }},
+     [](const CommandLine& line) {
+       if (cli::is_two_link_file(line.common.params_file)) return cli::run_two_link_plan(line.common, line.plan);
+       cli::run_plan(line.common, cli::one_link_angles(line.plan));
+     }},
     {"simulate", "the plan run through the CVODE simulator, with residual vibration after T",
      "csv (default) or json (summary and modal data)",
      "The residual summary goes to stderr (to stdout when -o is given).\n"
@@ -211,7 +218,9 @@ const Subcommand kSubcommands[] = {
        add_simulate_options(app, line.simulate);
      },
      [](const CommandLine& line) {
-       cli::PlanOptions plan = line.plan;  // the actuator's limit is also min-time's tau_max
+       if (cli::is_two_link_file(line.common.params_file))
+         return cli::run_two_link_simulate(line.common, line.plan, line.simulate);
+       cli::PlanOptions plan = cli::one_link_angles(line.plan);  // the actuator's limit is also min-time's tau_max
        if (plan.profile == "min-time") plan.torque_limit = line.simulate.torque_limit;
        cli::run_simulate(line.common, plan, line.simulate);
      }},
