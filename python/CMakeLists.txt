@@ -26,7 +26,7 @@ endif()
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/flexarm)
 # NO_EXTRAS: no link-time optimisation (a long link on two cores, for nothing measurable here).
 pybind11_add_module(_flexarm MODULE NO_EXTRAS
-  src/module.cpp src/errors.cpp src/model.cpp src/plan.cpp src/shaping.cpp src/torque_batch.cpp)
+  src/module.cpp src/errors.cpp src/model.cpp src/plan.cpp src/shaping.cpp src/torque_batch.cpp src/two_link.cpp)
 target_link_libraries(_flexarm PRIVATE flexarm::flexarm flexarm_warnings)
 target_compile_definitions(_flexarm PRIVATE FLEXARM_VERSION="${PROJECT_VERSION}")
 set_target_properties(_flexarm PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})

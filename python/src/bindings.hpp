@@ -35,6 +35,7 @@ void bind_compare(py::module_& module);  // part of the optimisation (compare.cp
 void bind_identification(py::module_& module);
 void bind_parameters(py::module_& module);
 void bind_shaping(py::module_& module);
+void bind_two_link(py::module_& module);
 
 /// plan.torque(t) and plan.sample(t) (plan.cpp), also for the objects that carry a plan (the optimal results).
 py::object plan_torque(const Plan<double>& plan, const py::object& t);

@@ -35,6 +35,7 @@ PYBIND11_MODULE(_flexarm, module) {
   bind_model(module);
   bind_plan(module);
   bind_shaping(module);
+  bind_two_link(module);
   py::dict features;
   for (const char* name : {"simulation", "optimization", "identification", "parameters"}) features[name] = false;
   for (const OptionalPart& part : kBuiltParts) {
