@@ -1,10 +1,11 @@
 // The two-link arm with a flexible forearm (docs/two_link.md): its parameters, and plan_two_link, the rest-to-rest
 // plan on the nonlinear model, sampled into NumPy arrays with the columns of `flexarm plan`'s two-link CSV.
+#include "flexarm/two_link/two_link.hpp"
+
 #include <array>
 #include <string>
 
 #include "bindings.hpp"
-#include "flexarm/two_link/two_link.hpp"
 
 namespace flexarm::python {
 namespace {
@@ -56,8 +57,9 @@ py::dict sample(const TwoLinkPlan& plan, const DoubleArray& times) {
   auto dd = delta_dot.mutable_unchecked<2>();
   for (py::ssize_t j = 0; j < count; ++j) {
     const auto s = plan.evaluate(t(j));
-    const std::array<double, 9> values{t(j), s.torque(0), s.torque(1), s.angles(0), s.angles(1),
-                                       s.angle_rates(0), s.angle_rates(1), s.tip(0), s.tip(1)};
+    const std::array<double, 9> values{t(j),        s.torque(0),      s.torque(1),      s.angles(0),
+                                       s.angles(1), s.angle_rates(0), s.angle_rates(1), s.tip(0),
+                                       s.tip(1)};
     for (std::size_t k = 0; k < values.size(); ++k) columns[k].mutable_at(j) = values[k];
     for (int i = 0; i < n; ++i) {
       d(j, i) = s.deflection(i);
@@ -74,8 +76,8 @@ py::dict sample(const TwoLinkPlan& plan, const DoubleArray& times) {
 void bind_two_link(py::module_& module) {
   py::class_<TwoLinkArm>(module, "TwoLinkArm",
                          "A planar two-link arm with a rigid upper arm and a flexible forearm (docs/two_link.md).")
-      .def(py::init(&make_two_link_arm), py::arg("upper_arm_length"), py::arg("upper_arm_inertia"),
-           py::arg("forearm"), py::arg("elbow_mass") = 0.0,
+      .def(py::init(&make_two_link_arm), py::arg("upper_arm_length"), py::arg("upper_arm_inertia"), py::arg("forearm"),
+           py::arg("elbow_mass") = 0.0,
            "TwoLinkArm(upper_arm_length, upper_arm_inertia, forearm, elbow_mass=0)\n\n"
            "l1 [m] > 0, I1 about the shoulder [kg m^2] >= 0, the forearm an ArmParameters (its hub the elbow's, a "
            "rigid joint), m_e [kg] >= 0.\nRaises InvalidInput naming the field (forearm.* for the forearm's).")

@@ -24,13 +24,15 @@ using two_link::TwoLinkPlan;
 
 // A one-link flag given with a two-link file: refused by name, never ignored.
 void refuse(bool given, const char* flag) {
-  if (given) throw UsageError(std::string(flag) + " applies to a one-link arm; a two-link file plans rest to rest " +
-                              "with the polynomial profile (docs/two_link.md)");
+  if (given)
+    throw UsageError(std::string(flag) + " applies to a one-link arm; a two-link file plans rest to rest " +
+                     "with the polynomial profile (docs/two_link.md)");
 }
 
 void check_plan_flags(const CommonOptions& common, const PlanOptions& options) {
   if (!common.overrides.empty())
-    throw UsageError(flag_of_key(common.overrides.begin()->first) + " sets a one-link key; a two-link file's values are "
+    throw UsageError(flag_of_key(common.overrides.begin()->first) +
+                     " sets a one-link key; a two-link file's values are "
                      "set in its links: entries");
   refuse(options.degree != 0, "--degree");
   refuse(options.robust != 1, "--robust");
@@ -91,10 +93,10 @@ TwoLinkPlan<double> plan_of(const TwoLinkJob& job) {
 
 std::vector<std::string> columns(int modes) {
   std::vector<std::string> names = {"t", "tau1", "tau2", "theta1", "theta2", "theta1_dot", "theta2_dot"};
-  for (int i = 1; i <= modes; ++i) names.push_back("delta_" + std::to_string(i));
-  for (int i = 1; i <= modes; ++i) names.push_back("delta_dot_" + std::to_string(i));
-  names.push_back("x");
-  names.push_back("y");
+  for (int i = 1; i <= modes; ++i) names.emplace_back("delta_" + std::to_string(i));
+  for (int i = 1; i <= modes; ++i) names.emplace_back("delta_dot_" + std::to_string(i));
+  names.emplace_back("x");
+  names.emplace_back("y");
   return names;
 }
 
@@ -128,7 +130,8 @@ void write(const CommonOptions& common, const Table& table, const std::string& t
 
 std::string title_of(const two_link::TwoLinkMove<double>& move) {
   const Eigen::Vector2d travel = (move.final_angles - move.initial_angles) / kDegree;
-  return printf_string("%g", travel(0)) + printf_string(", %g deg", travel(1)) + printf_string(" in %g s", move.duration);
+  return printf_string("%g", travel(0)) + printf_string(", %g deg", travel(1)) +
+         printf_string(" in %g s", move.duration);
 }
 
 }  // namespace
@@ -178,9 +181,8 @@ void run_two_link_simulate(const CommonOptions& common, const PlanOptions& optio
   const std::vector<double> times = plan_times(plan.duration(), options.rate, sim.settle);
   simulation::TwoLinkSimulationResult run;
   try {
-    run = simulation::simulate_two_link(plant, law, two_link::TwoLinkState<double>::rest(job.move.initial_angles,
-                                                                                         plant.modes()),
-                                        times, settings);
+    run = simulation::simulate_two_link(
+        plant, law, two_link::TwoLinkState<double>::rest(job.move.initial_angles, plant.modes()), times, settings);
   } catch (const simulation::SimulationError& error) {
     throw Failure(error.what());
   }

@@ -42,9 +42,9 @@ YAML::Node load(const std::string& path) {
 
 // The file's name of a TwoLinkParameters field: forearm.payload_mass -> links[2].payload_mass.
 std::string file_field(const std::string& field) {
-  static const std::map<std::string, std::string> upper = {
-      {"upper_arm_length", "links[1].length"}, {"upper_arm_inertia", "links[1].inertia"},
-      {"elbow_mass", "links[1].elbow_mass"}};
+  static const std::map<std::string, std::string> upper = {{"upper_arm_length", "links[1].length"},
+                                                           {"upper_arm_inertia", "links[1].inertia"},
+                                                           {"elbow_mass", "links[1].elbow_mass"}};
   const auto found = upper.find(field);
   if (found != upper.end()) return found->second;
   const std::string prefix = "forearm.";
@@ -74,19 +74,24 @@ two_link::TwoLinkParameters<double> read_two_link_file(const std::string& path) 
   for (std::size_t k = 0; k < 2; ++k) {
     const YAML::Node link = links[k];
     const std::string prefix = "links[" + std::to_string(k + 1) + "].";
-    if (!link.IsMap()) throw Failure(located(path, link.Mark()) + ": " + prefix.substr(0, 8) + " must be a mapping of keys");
+    if (!link.IsMap())
+      throw Failure(located(path, link.Mark()) + ": " + prefix.substr(0, 8) + " must be a mapping of keys");
     const std::vector<LinkKey>& keys = k == 0 ? kUpperArmKeys : kForearmKeys;
     std::vector<std::string> names;
+    names.reserve(keys.size());
     for (const auto& key : keys) names.emplace_back(key.name);
     for (const auto& entry : link) {
       const std::string name = entry.first.Scalar(), at = located(path, entry.first.Mark());
-      const auto key = std::find_if(keys.begin(), keys.end(), [&](const LinkKey& candidate) { return name == candidate.name; });
+      const auto key =
+          std::find_if(keys.begin(), keys.end(), [&](const LinkKey& candidate) { return name == candidate.name; });
       if (key == keys.end())
         throw Failure(at + ": unknown key '" + prefix + name + "' (did you mean '" + nearest(name, names) + "'?)");
       if (where.count(prefix + name)) throw Failure(at + ": key '" + prefix + name + "' appears twice");
       const double value = number_of(entry.second, at, prefix + name);
-      if (key->field) data.*(key->field) = value;
-      else data.forearm.*(key->forearm_field) = value;
+      if (key->field)
+        data.*(key->field) = value;
+      else
+        data.forearm.*(key->forearm_field) = value;
       where[prefix + name] = at;
     }
     for (const auto& key : keys)

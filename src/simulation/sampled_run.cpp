@@ -26,8 +26,8 @@ void validate_sampling(const std::vector<double>& times, const SimulationOptions
     flexarm::detail::require(std::isfinite(times[k]), field, times[k], "a finite time");
     if (k > 0)
       flexarm::detail::require(times[k] > times[k - 1], field, times[k],
-                               "a time > sample_times[" + std::to_string(k - 1) + "] = " +
-                                   flexarm::detail::format_value(times[k - 1]) + " (strictly increasing)");
+                               "a time > sample_times[" + std::to_string(k - 1) +
+                                   "] = " + flexarm::detail::format_value(times[k - 1]) + " (strictly increasing)");
   }
   flexarm::detail::require(std::isfinite(options.relative_tolerance) && options.relative_tolerance > 0,
                            "relative_tolerance", options.relative_tolerance, "a finite value > 0");

@@ -20,8 +20,8 @@ TwoLinkTorqueLaw two_link_pd_feedforward_law(const two_link::TwoLinkPlan<double>
     detail::require(std::isfinite(kp(j)) && kp(j) > 0, "kp" + index, kp(j), "a finite value > 0");
     detail::require(std::isfinite(kd(j)) && kd(j) > 0, "kd" + index, kd(j), "a finite value > 0");
   }
-  const Eigen::VectorXd gains = plant.input_gains();
-  return [plan, gains, kp, kd](double t, const two_link::TwoLinkState<double>& state) -> Eigen::Vector2d {
+  return [plan, gains = Eigen::VectorXd(plant.input_gains()), kp, kd](
+             double t, const two_link::TwoLinkState<double>& state) -> Eigen::Vector2d {
     const auto reference = plan.evaluate(t);
     const Eigen::Vector2d desired(reference.angles(0), reference.elbow_clamped_angle);
     const Eigen::Vector2d desired_rate(reference.angle_rates(0), reference.elbow_clamped_angle_rate);

@@ -116,8 +116,8 @@ void validate(const TwoLinkModel<double>& plant, const TwoLinkTorqueLaw& law, co
 }  // namespace
 
 TwoLinkSimulationResult simulate_two_link(const TwoLinkModel<double>& plant, const TwoLinkTorqueLaw& law,
-                                          const TwoLinkState<double>& initial,
-                                          const std::vector<double>& sample_times, const SimulationOptions& options) {
+                                          const TwoLinkState<double>& initial, const std::vector<double>& sample_times,
+                                          const SimulationOptions& options) {
   validate(plant, law, initial, sample_times, options);
   const int n = plant.size(), m = plant.modes();
   TwoLinkPlant system(plant, law, options.torque_limit);
@@ -132,10 +132,9 @@ TwoLinkSimulationResult simulate_two_link(const TwoLinkModel<double>& plant, con
 
   TwoLinkSimulationResult result;
   result.samples.reserve(sample_times.size());
-  sampling::run_sampled(integrator, x0, sample_times, options.breakpoints,
-                        [&](double t, const Eigen::Ref<const Eigen::VectorXd>& x) {
-                          result.samples.push_back(system.sample(t, x));
-                        });
+  sampling::run_sampled(
+      integrator, x0, sample_times, options.breakpoints,
+      [&](double t, const Eigen::Ref<const Eigen::VectorXd>& x) { result.samples.push_back(system.sample(t, x)); });
   for (const auto& s : result.samples) result.saturated_samples += s.torque_saturated ? 1 : 0;
   result.statistics = integrator.stats();
   result.warnings = integrator.warnings();

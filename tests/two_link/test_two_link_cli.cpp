@@ -1,7 +1,6 @@
 // flexarm plan and simulate with a two-link file, as a user runs them: the CSV the tool writes, its torques applied
 // to CVODE's nonlinear model, and the one-line errors for bad input (no partial file).
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <flexarm/simulation/two_link_simulator.hpp>
 #include <flexarm/two_link/model.hpp>
@@ -26,8 +25,8 @@ std::vector<double> column(const Csv& csv, const std::string& name) {
 
 TEST_CASE("flexarm plan --params two_link_arm.yaml --to 90,90 --time 2: its CSV's torques bring CVODE's arm to rest") {
   const std::string folder = scratch_folder("two-link");
-  const auto result = run({"plan", "--params", kArm, "--to", "90,90", "--time", "2", "--rate", "10000", "-o",
-                           folder + "/plan.csv"});
+  const auto result =
+      run({"plan", "--params", kArm, "--to", "90,90", "--time", "2", "--rate", "10000", "-o", folder + "/plan.csv"});
   REQUIRE(result.status == 0);
   CHECK(result.err.empty());
   const Csv csv = parse_csv(read_file(folder + "/plan.csv"));
@@ -44,13 +43,14 @@ TEST_CASE("flexarm plan --params two_link_arm.yaml --to 90,90 --time 2: its CSV'
   const auto model = flexarm::two_link::TwoLinkModel<double>::from_arm(flexarm::two_link::laboratory_two_link_arm(), 2);
   flexarm::simulation::SimulationOptions options;
   options.max_step = 1e-4;  // one step a sample at most: the interpolated torque bends at every sample
-  const auto run_result = flexarm::simulation::simulate_two_link(
-      model, law, flexarm::two_link::TwoLinkState<double>::rest({0, 0}, 2), flexarm::simulation::uniform_times(0, 2, 200),
-      options);
+  const auto run_result =
+      flexarm::simulation::simulate_two_link(model, law, flexarm::two_link::TwoLinkState<double>::rest({0, 0}, 2),
+                                             flexarm::simulation::uniform_times(0, 2, 200), options);
   double peak = 0;
   for (const auto& s : run_result.samples) peak = std::max(peak, s.deflection.cwiseAbs().maxCoeff());
   const auto& end = run_result.samples.back();
-  INFO("end angle errors " << (end.angles.array() - M_PI / 2).transpose() << ", deflection " << end.deflection.transpose() << " (peak " << peak << ")");
+  INFO("end angle errors " << (end.angles.array() - M_PI / 2).transpose() << ", deflection "
+                           << end.deflection.transpose() << " (peak " << peak << ")");
   // The tool's 17 digits and the interpolation: measured 1e-8 rad and 1e-7 of the peak deflection; checked to 1e-6.
   CHECK((end.angles - Eigen::Vector2d::Constant(M_PI / 2)).cwiseAbs().maxCoeff() < 1e-6);
   CHECK(end.deflection.cwiseAbs().maxCoeff() < 1e-6 * peak);
@@ -61,8 +61,8 @@ TEST_CASE("flexarm plan --params two_link_arm.yaml --to 90,90 --time 2: its CSV'
 }
 
 TEST_CASE("flexarm simulate with a two-link file: the run ends at rest and the report says so") {
-  const auto result = run({"simulate", "--params", kArm, "--to", "30,-45", "--time", "1.5", "--rate", "200", "--kp",
-                           "20", "--kd", "2"});
+  const auto result = run(
+      {"simulate", "--params", kArm, "--to", "30,-45", "--time", "1.5", "--rate", "200", "--kp", "20", "--kd", "2"});
   REQUIRE(result.status == 0);
   CHECK(result.err.find("after T: largest deflection") != std::string::npos);
   const Csv csv = parse_csv(result.out);
@@ -80,7 +80,8 @@ TEST_CASE("flexarm with a two-link file: bad input gets one line naming the fiel
   const std::string bad = folder + "/bad.yaml", missing = folder + "/missing.yaml";
   std::ofstream(bad) << "links:\n  - length: 0.3\n    inertia: 0.28\n  - length: 0.7\n    linear_density: -2\n"
                         "    flexural_rigidity: 2.4\n";
-  std::ofstream(missing) << "links:\n  - length: 0.3\n  - length: 0.7\n    linear_density: 2\n    flexural_rigidity: 2\n";
+  std::ofstream(missing)
+      << "links:\n  - length: 0.3\n  - length: 0.7\n    linear_density: 2\n    flexural_rigidity: 2\n";
   const std::vector<Case> cases = {
       {{"plan", "--params", kArm, "--to", "30"}, 2, "--to has 1 value: allowed 2 (shoulder,elbow in deg)"},
       {{"plan", "--params", kArm, "--from", "1,2,3"}, 2, "--from has 3 values: allowed 2"},

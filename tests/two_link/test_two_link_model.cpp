@@ -1,8 +1,7 @@
 // The two-link model (T1)-(T6) of docs/two_link.md and its CVODE simulator, against independent references: the
 // energy, a finite-element model of the whole linearised structure, and the one-link model of eqs. (2)-(3).
-#include <catch2/catch.hpp>
-
 #include <Eigen/Eigenvalues>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <flexarm/flexarm.hpp>
 #include <flexarm/simulation/simulator.hpp>
@@ -47,7 +46,8 @@ Eigen::VectorXd finite_element_frequencies(const flexarm::two_link::TwoLinkParam
   tie(0, 0) = 1;
   tie(1, 0) = l1 * std::cos(theta2);
   tie.bottomRightCorner(beam_dofs - 1, beam_dofs - 1).setIdentity();
-  const Eigen::MatrixXd reduced_mass = tie.transpose() * mass * tie, reduced_stiffness = tie.transpose() * stiffness * tie;
+  const Eigen::MatrixXd reduced_mass = tie.transpose() * mass * tie,
+                        reduced_stiffness = tie.transpose() * stiffness * tie;
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(reduced_stiffness, reduced_mass);
   const Eigen::VectorXd squares = solver.eigenvalues();
   return squares.tail(squares.size() - 2).cwiseMax(0).cwiseSqrt();  // the two rigid rotations have omega = 0
@@ -58,7 +58,8 @@ Eigen::VectorXd model_frequencies(const TwoLinkModel<double>& model, double thet
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model.size());
   q(1) = theta2;
   Eigen::MatrixXd stiffness = Eigen::MatrixXd::Zero(model.size(), model.size());
-  stiffness.bottomRightCorner(model.modes(), model.modes()) = model.frequencies().array().square().matrix().asDiagonal();
+  stiffness.bottomRightCorner(model.modes(), model.modes()) =
+      model.frequencies().array().square().matrix().asDiagonal();
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(stiffness, model.mass_matrix(q));
   const Eigen::VectorXd squares = solver.eigenvalues();
   return squares.tail(model.modes()).cwiseSqrt();
@@ -104,11 +105,12 @@ TEST_CASE("two-link simulator: no torque, no damping: the energy T + V stays con
   initial.deflection << 0.003, -0.0005, 0.0001;
   initial.deflection_rate << 0.05, 0.2, -0.1;
   SimulationOptions options;
-  options.method = Method::adams;  // non-stiff: Adams takes fewer, higher-order steps, each adding to the drift
+  options.method = Method::adams;      // non-stiff: Adams takes fewer, higher-order steps, each adding to the drift
   options.relative_tolerance = 1e-13;  // measured drift 1e-11 of the energy at 1e-13 (docs/two_link.md)
   options.absolute_tolerance = 1e-15;
-  const auto result = simulate_two_link(model, [](double, const TwoLinkState<double>&) { return Eigen::Vector2d(0, 0); },
-                                        initial, uniform_times(0, 2, 200), options);
+  const auto result = simulate_two_link(
+      model, [](double, const TwoLinkState<double>&) { return Eigen::Vector2d(0, 0); }, initial,
+      uniform_times(0, 2, 200), options);
   const double e0 = result.samples.front().energy;
   double drift = 0;
   for (const auto& s : result.samples) drift = std::max(drift, std::abs(s.energy - e0));
@@ -142,20 +144,22 @@ TEST_CASE("two-link simulator: with the upper arm held still, the forearm moves 
   const TwoLinkTorqueLaw law = [&](double t, const TwoLinkState<double>& state) {
     const Eigen::VectorXd q = state.positions(), qdot = state.velocities();
     const double tau2 = elbow_torque(t);
-    const Eigen::VectorXd r = model.input_matrix().col(1) * tau2 - model.velocity_terms(q, qdot) -
-                              model.elastic_and_damping_forces(q, qdot);
+    const Eigen::VectorXd r =
+        model.input_matrix().col(1) * tau2 - model.velocity_terms(q, qdot) - model.elastic_and_damping_forces(q, qdot);
     const auto lu = model.mass_matrix(q).partialPivLu();
     const Eigen::VectorXd e1 = Eigen::VectorXd::Unit(model.size(), 0);
     return Eigen::Vector2d(-lu.solve(r)(0) / lu.solve(e1)(0), tau2);
   };
   const auto times = uniform_times(0, 3, 300);
   const auto two = simulate_two_link(model, law, TwoLinkState<double>::rest({0.4, -0.2}, modes), times);
-  const auto one = simulate(one_link, [&](double t, const flexarm::ArmState<double>&) { return elbow_torque(t); },
-                            flexarm::ArmState<double>::rest(-0.2, modes), times);
+  const auto one = simulate(
+      one_link, [&](double t, const flexarm::ArmState<double>&) { return elbow_torque(t); },
+      flexarm::ArmState<double>::rest(-0.2, modes), times);
   double angle_error = 0, deflection_error = 0, deflection_peak = 0, shoulder_drift = 0;
   for (std::size_t k = 0; k < times.size(); ++k) {
     angle_error = std::max(angle_error, std::abs(two.samples[k].angles(1) - one.samples[k].angle));
-    deflection_error = std::max(deflection_error, (two.samples[k].deflection - one.samples[k].deflection).cwiseAbs().maxCoeff());
+    deflection_error =
+        std::max(deflection_error, (two.samples[k].deflection - one.samples[k].deflection).cwiseAbs().maxCoeff());
     deflection_peak = std::max(deflection_peak, one.samples[k].deflection.cwiseAbs().maxCoeff());
     shoulder_drift = std::max(shoulder_drift, std::abs(two.samples[k].angles(0) - 0.4));
   }

@@ -1,7 +1,6 @@
 // Two-link rest-to-rest plans (T7)-(T8) of docs/two_link.md, confirmed by CVODE on the nonlinear model (T5): an
 // integrator and an interpolation of their own, so a plan that does not end at rest cannot pass.
 #include <catch2/catch.hpp>
-
 #include <chrono>
 #include <cmath>
 #include <flexarm/simulation/two_link_laws.hpp>
@@ -30,7 +29,8 @@ EndState run_on_nonlinear_arm(const TwoLinkPlan<double>& plan, const TwoLinkMove
                                      TwoLinkState<double>::rest(move.initial_angles, model.modes()),
                                      uniform_times(0, plan.duration(), 400), options);
   EndState end;
-  for (const auto& s : run.samples) end.peak_deflection = std::max(end.peak_deflection, s.deflection.cwiseAbs().maxCoeff());
+  for (const auto& s : run.samples)
+    end.peak_deflection = std::max(end.peak_deflection, s.deflection.cwiseAbs().maxCoeff());
   const auto& last = run.samples.back();
   end.angle_error = (last.angles - move.final_angles).cwiseAbs().maxCoeff();
   end.rate_error = last.angle_rates.cwiseAbs().maxCoeff();
@@ -51,8 +51,8 @@ TwoLinkMove<double> move_of(double theta1, double theta2, double to1, double to2
 }  // namespace
 
 TEST_CASE("two-link model: inverse dynamics and (T5)'s forward dynamics agree") {
-  const auto model = TwoLinkModel<double>::from_arm(laboratory_two_link_arm<double>(), 3,
-                                                    Eigen::VectorXd::Constant(3, 0.02));
+  const auto model =
+      TwoLinkModel<double>::from_arm(laboratory_two_link_arm<double>(), 3, Eigen::VectorXd::Constant(3, 0.02));
   Eigen::VectorXd delta(3), delta_rate(3);
   delta << 0.004, -0.001, 0.0003;
   delta_rate << 0.1, 0.3, -0.2;
@@ -67,7 +67,8 @@ TEST_CASE("two-link model: inverse dynamics and (T5)'s forward dynamics agree") 
   CHECK((forward.tail(3) - inverse.deflection_acceleration).cwiseAbs().maxCoeff() < 1e-9);
 }
 
-TEST_CASE("two-link plan: the laboratory arm, shoulder and elbow 90 deg in 2 s, n_e = 2, at rest by CVODE", "[figures]") {
+TEST_CASE("two-link plan: the laboratory arm, shoulder and elbow 90 deg in 2 s, n_e = 2, at rest by CVODE",
+          "[figures]") {
   const auto model = TwoLinkModel<double>::from_arm(laboratory_two_link_arm<double>(), 2);
   const auto move = move_of(0, 0, 90, 90, 2);
   const auto start = std::chrono::steady_clock::now();
@@ -78,9 +79,8 @@ TEST_CASE("two-link plan: the laboratory arm, shoulder and elbow 90 deg in 2 s, 
   const EndState linear_end = run_on_nonlinear_arm(linear_plan, move);
   INFO("Newton iterations " << plan.newton_iterations() << ", planning time " << seconds << " s, RK4 steps "
                             << plan.integration_steps());
-  INFO("nonlinear plan: angle error " << end.angle_error << " rad, rate " << end.rate_error
-                                      << " rad/s, modal residual " << end.modal_residual << " of the peak deflection "
-                                      << end.peak_deflection);
+  INFO("nonlinear plan: angle error " << end.angle_error << " rad, rate " << end.rate_error << " rad/s, modal residual "
+                                      << end.modal_residual << " of the peak deflection " << end.peak_deflection);
   INFO("linearised plan: angle error " << linear_end.angle_error << " rad, rate " << linear_end.rate_error
                                        << " rad/s, modal residual " << linear_end.modal_residual);
   // The issue's figure: within 1e-6 of the move (angles) and of the largest deflection (modes), open loop.
@@ -95,13 +95,13 @@ TEST_CASE("two-link plan: the laboratory arm, shoulder and elbow 90 deg in 2 s, 
 
 TEST_CASE("two-link plan: the end residual against T and against the elbow's start angle", "[figures]") {
   const auto model = TwoLinkModel<double>::from_arm(laboratory_two_link_arm<double>(), 2);
-  const auto [duration, elbow] = GENERATE(table<double, double>({{0.5, 0}, {1, 0}, {3, 0}, {5, 0}, {2, 45}, {2, 135},
-                                                                  {2, -90}}));
+  const auto [duration, elbow] =
+      GENERATE(table<double, double>({{0.5, 0}, {1, 0}, {3, 0}, {5, 0}, {2, 45}, {2, 135}, {2, -90}}));
   const auto move = move_of(0, elbow, 90, elbow + 90, duration);
   const auto plan = plan_two_link_rest_to_rest(model, move);
   const EndState end = run_on_nonlinear_arm(plan, move);
-  const auto linear = run_on_nonlinear_arm(
-      plan_two_link_rest_to_rest(model, move, TwoLinkPlanOptions<double>{1e-11, 25, true}), move);
+  const auto linear =
+      run_on_nonlinear_arm(plan_two_link_rest_to_rest(model, move, TwoLinkPlanOptions<double>{1e-11, 25, true}), move);
   INFO("T " << duration << " s, elbow from " << elbow << " deg: Newton " << plan.newton_iterations()
             << ", nonlinear residual " << end.modal_residual << ", angle " << end.angle_error
             << " rad; linearised residual " << linear.modal_residual << ", angle " << linear.angle_error << " rad");
@@ -117,8 +117,9 @@ TEST_CASE("two-link plan: where Newton fails it says so, and never returns a pla
   TwoLinkPlanOptions<double> options;
   options.max_iterations = 2;
   CHECK_THROWS_AS(plan_two_link_rest_to_rest(model, move, options), flexarm::NumericalLimit);
-  CHECK_THROWS_WITH(plan_two_link_rest_to_rest(model, move, options),
-                    Catch::Matchers::Contains("did not bring the forearm's modes to rest at T = 0.25 s after 2 iterations"));
+  CHECK_THROWS_WITH(
+      plan_two_link_rest_to_rest(model, move, options),
+      Catch::Matchers::Contains("did not bring the forearm's modes to rest at T = 0.25 s after 2 iterations"));
 }
 
 TEST_CASE("two-link plan: bad input names the field, its value and the range") {
@@ -146,9 +147,9 @@ TEST_CASE("two-link plan under eq. (15) joint by joint: the linearised plan's vi
   SimulationOptions options;
   options.breakpoints = {move.duration};
   const auto after_end = [&](const TwoLinkPlan<double>& plan) {
-    const auto run = simulate_two_link(model, two_link_pd_feedforward_law(plan, model, kp, kd),
-                                       TwoLinkState<double>::rest(move.initial_angles, 2), uniform_times(0, 3, 300),
-                                       options);
+    const auto run =
+        simulate_two_link(model, two_link_pd_feedforward_law(plan, model, kp, kd),
+                          TwoLinkState<double>::rest(move.initial_angles, 2), uniform_times(0, 3, 300), options);
     double peak_after = 0, peak_during = 0, angle_error = 0;
     for (const auto& s : run.samples) {
       const double amplitude = s.deflection.cwiseAbs().maxCoeff();
@@ -164,7 +165,8 @@ TEST_CASE("two-link plan under eq. (15) joint by joint: the linearised plan's vi
   const auto nonlinear = after_end(plan_two_link_rest_to_rest(model, move));
   const auto linear = after_end(plan_two_link_rest_to_rest(model, move, TwoLinkPlanOptions<double>{1e-11, 25, true}));
   INFO("after T, largest deflection over the peak during the move / largest joint error: nonlinear plan "
-       << nonlinear[0] << " / " << nonlinear[1] << " rad, linearised plan " << linear[0] << " / " << linear[1] << " rad");
+       << nonlinear[0] << " / " << nonlinear[1] << " rad, linearised plan " << linear[0] << " / " << linear[1]
+       << " rad");
   // On the plan the PD terms are zero: the nonlinear plan stays at rest to the integration floor (rtol 1e-10).
   CHECK(nonlinear[0] < 1e-6);
   CHECK(nonlinear[1] < 1e-6);

@@ -16,19 +16,18 @@
 namespace flexarm::simulation {
 
 /// (tau1, tau2)(t, state) [N m]: finite values; it may throw (the exception reaches the caller).
-using TwoLinkTorqueLaw =
-    std::function<Eigen::Vector2d(double t, const two_link::TwoLinkState<double>& state)>;
+using TwoLinkTorqueLaw = std::function<Eigen::Vector2d(double t, const two_link::TwoLinkState<double>& state)>;
 
 /// The plant at one sample time.
 struct TwoLinkSample {
   double time = 0;
   Eigen::Vector2d torque = Eigen::Vector2d::Zero();  ///< (tau1, tau2) applied (after saturation)
-  bool torque_saturated = false;                      ///< the law asked for more than torque_limit on a joint
+  bool torque_saturated = false;                     ///< the law asked for more than torque_limit on a joint
   Eigen::Vector2d angles = Eigen::Vector2d::Zero(), angle_rates = Eigen::Vector2d::Zero();  ///< theta, theta'
   double elbow_clamped_angle = 0, elbow_clamped_angle_rate = 0;  ///< theta2 + sum phi_i'(0) delta_i: the elbow motor
-  Eigen::VectorXd deflection, deflection_rate;                     ///< delta, delta'
-  Eigen::Vector2d tip = Eigen::Vector2d::Zero();                   ///< the tip's (x, y) [m], (T1)
-  double energy = 0;                                               ///< T + V [J]
+  Eigen::VectorXd deflection, deflection_rate;                   ///< delta, delta'
+  Eigen::Vector2d tip = Eigen::Vector2d::Zero();                 ///< the tip's (x, y) [m], (T1)
+  double energy = 0;                                             ///< T + V [J]
 };
 
 struct TwoLinkSimulationResult {

@@ -79,9 +79,15 @@ template <class Scalar = double>
 class JointProfile {
  public:
   using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
-  JointProfile(Scalar initial, Scalar final, Scalar duration, const Vector& frequencies, const Vector& free_coefficients)
-      : initial_(initial), travel_(final - initial), duration_(duration), frequencies_(frequencies),
-        coefficients_(free_coefficients), rest_(rest_polynomial<Scalar>()), window_(window_polynomial<Scalar>()) {}
+  JointProfile(Scalar initial, Scalar final, Scalar duration, const Vector& frequencies,
+               const Vector& free_coefficients)
+      : initial_(initial),
+        travel_(final - initial),
+        duration_(duration),
+        frequencies_(frequencies),
+        coefficients_(free_coefficients),
+        rest_(rest_polynomial<Scalar>()),
+        window_(window_polynomial<Scalar>()) {}
 
   /// theta_j, theta_j', theta_j'' at time t (at rest outside [0, T]).
   std::array<Scalar, 3> evaluate(const Scalar& t) const {

@@ -63,9 +63,11 @@ void mode_moments(const BeamMode<Scalar>& mode, Scalar& integral, Scalar& first_
   const Scalar beta = mode.beta, b = beta * mode.length, s = sin(b), c = cos(b), e = exp(-b);
   const auto& k = mode.coefficients;
   integral = (k.sin_coefficient * (1 - c) + k.cos_coefficient * s +
-              (k.growing_coefficient + k.decaying_coefficient) * (1 - e)) / beta;
+              (k.growing_coefficient + k.decaying_coefficient) * (1 - e)) /
+             beta;
   first_moment = (k.sin_coefficient * (s - b * c) + k.cos_coefficient * (c + b * s - 1) +
-                  k.growing_coefficient * (b - 1 + e) + k.decaying_coefficient * (1 - (1 + b) * e)) / (beta * beta);
+                  k.growing_coefficient * (b - 1 + e) + k.decaying_coefficient * (1 - (1 + b) * e)) /
+                 (beta * beta);
 }
 
 }  // namespace flexarm::detail
@@ -132,8 +134,8 @@ class TwoLinkModel {
   ///   c1 = g_2 theta2' (2 theta1' + theta2') - 2 l1 sin(theta2) (v . delta') (theta1' + theta2'),
   ///   c2 = -g_2 theta1'^2,   c_d = l1 sin(theta2) theta1'^2 v,   g_2 = dg/dtheta2 = -l1 (s2 sin + (v . delta) cos).
   Vector velocity_terms(const Vector& q, const Vector& qdot) const {
-    const Couplings k = couplings(q(1), linear_momenta_.dot(q.tail(modes())), linear_momenta_.dot(qdot.tail(modes())),
-                                  qdot.head(2));
+    const Couplings k =
+        couplings(q(1), linear_momenta_.dot(q.tail(modes())), linear_momenta_.dot(qdot.tail(modes())), qdot.head(2));
     Vector terms(size());
     terms(0) = k.c1;
     terms(1) = k.c2;
@@ -153,17 +155,18 @@ class TwoLinkModel {
                                    const Vector& deflection, const Vector& deflection_rate,
                                    const std::optional<Scalar>& linearized_elbow = std::nullopt) const {
     const bool linear = linearized_elbow.has_value();
-    const Couplings k = linear ? couplings(*linearized_elbow, 0, 0, Vector2::Zero())
-                               : couplings(angles(1), linear_momenta_.dot(deflection),
-                                           linear_momenta_.dot(deflection_rate), rates);
+    const Couplings k =
+        linear ? couplings(*linearized_elbow, 0, 0, Vector2::Zero())
+               : couplings(angles(1), linear_momenta_.dot(deflection), linear_momenta_.dot(deflection_rate), rates);
     const Scalar elbow_rigid = (forearm_inertia_ + k.g) * accelerations(0) + forearm_inertia_ * accelerations(1) + k.c2;
     const Vector shoulder_row = angular_momenta_ + l1_ * k.cos * linear_momenta_;
-    const Vector r = (input_gains_ * elbow_rigid - shoulder_row * accelerations(0) - angular_momenta_ * accelerations(1) -
-                      k.cd * linear_momenta_)
+    const Vector r = (input_gains_ * elbow_rigid - shoulder_row * accelerations(0) -
+                      angular_momenta_ * accelerations(1) - k.cd * linear_momenta_)
                          .eval() -
                      elastic_and_damping_forces_of(deflection, deflection_rate);
     InverseDynamics result;
-    result.deflection_acceleration = r + input_gains_ * (angular_momenta_.dot(r) / (1 - angular_momenta_.dot(input_gains_)));
+    result.deflection_acceleration =
+        r + input_gains_ * (angular_momenta_.dot(r) / (1 - angular_momenta_.dot(input_gains_)));
     result.torque(1) = elbow_rigid + angular_momenta_.dot(result.deflection_acceleration);
     result.torque(0) = (shoulder_inertia_ + forearm_inertia_ + 2 * k.g) * accelerations(0) +
                        (forearm_inertia_ + k.g) * accelerations(1) + shoulder_row.dot(result.deflection_acceleration) +
@@ -200,8 +203,8 @@ class TwoLinkModel {
     return (frequencies_.array() * q.tail(modes()).array()).square().sum() / 2;
   }
 
-  /// (T1) the tip p(l2) = l1 e(theta1) + l2 e(alpha) + w(l2) n(alpha), alpha = theta1 + theta2, w(l2) = phi(l2) . delta,
-  /// e(a) = (cos a, sin a), n(a) = (-sin a, cos a).
+  /// (T1) the tip p(l2) = l1 e(theta1) + l2 e(alpha) + w(l2) n(alpha), alpha = theta1 + theta2, w(l2) = phi(l2) .
+  /// delta, e(a) = (cos a, sin a), n(a) = (-sin a, cos a).
   Vector2 tip_position(const Vector& q) const {
     const Scalar alpha = q(0) + q(1), w = tip_values_.dot(q.tail(modes()));
     const Scalar l2 = arm_.forearm().length();
@@ -213,7 +216,8 @@ class TwoLinkModel {
   Scalar elbow_clamped_angle(const Vector& q) const { return q(1) + input_gains_.dot(q.tail(modes())); }
 
  private:
-  TwoLinkModel(const TwoLinkParameters<Scalar>& arm, const BeamModes<Scalar>& beam, const std::optional<Vector>& damping)
+  TwoLinkModel(const TwoLinkParameters<Scalar>& arm, const BeamModes<Scalar>& beam,
+               const std::optional<Vector>& damping)
       : arm_(arm), l1_(arm.upper_arm_length()) {
     const ArmParameters<Scalar>& forearm = arm.forearm();
     const Scalar rho = forearm.linear_density(), l2 = forearm.length(), mp = forearm.payload_mass();
@@ -249,7 +253,8 @@ class TwoLinkModel {
   struct Couplings {
     Scalar cos, g, c1, c2, cd;  // cos theta2, g, c1, c2 and c_d / v
   };
-  Couplings couplings(const Scalar& theta2, const Scalar& v_delta, const Scalar& v_delta_rate, const Vector2& rates) const {
+  Couplings couplings(const Scalar& theta2, const Scalar& v_delta, const Scalar& v_delta_rate,
+                      const Vector2& rates) const {
     const Scalar s = sin_(theta2), c = cos_(theta2), w1 = rates(0), w2 = rates(1);
     const Scalar g = l1_ * (forearm_moment_ * c - v_delta * s);
     const Scalar dg = -l1_ * (forearm_moment_ * s + v_delta * c);  // g_2 = dg/dtheta2

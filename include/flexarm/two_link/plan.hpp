@@ -20,18 +20,18 @@ struct TwoLinkPlanSample {
   using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
   using Vector2 = Eigen::Matrix<Scalar, 2, 1>;
   Scalar time{0};
-  Vector2 torque{Vector2::Zero()};               ///< (tau1, tau2)
-  Vector2 angles{Vector2::Zero()};               ///< (theta1, theta2)
-  Vector2 angle_rates{Vector2::Zero()};          ///< their rates
-  Vector2 angle_accelerations{Vector2::Zero()};  ///< their accelerations
+  Vector2 torque{Vector2::Zero()};                             ///< (tau1, tau2)
+  Vector2 angles{Vector2::Zero()};                             ///< (theta1, theta2)
+  Vector2 angle_rates{Vector2::Zero()};                        ///< their rates
+  Vector2 angle_accelerations{Vector2::Zero()};                ///< their accelerations
   Scalar elbow_clamped_angle{0}, elbow_clamped_angle_rate{0};  ///< theta2 + sum phi_i'(0) delta_i: the elbow motor
   Vector deflection, deflection_rate;                          ///< delta, delta'
   Vector2 tip{Vector2::Zero()};                                ///< the tip's (x, y) [m], (T1)
 };
 
 /// The joints' profiles and the deflection along them, integrated by the classical Runge-Kutta method on a uniform
-/// grid fine enough that omega_n h <= 0.01 (relative error ~1e-9 over the moves of docs/two_link.md), delta between
-/// the nodes by quintic Hermite interpolation of delta, delta', delta''.
+/// grid fine enough that omega_n h <= 0.02 (~1e-11 of the peak deflection over the moves of docs/two_link.md),
+/// delta between the nodes by quintic Hermite interpolation of delta, delta', delta''.
 template <class Scalar = double>
 class TwoLinkPlan {
  public:
@@ -46,7 +46,7 @@ class TwoLinkPlan {
     using std::ceil;
     const int n = model.modes();
     const Scalar omega_max = model.frequencies()(n - 1);
-    steps_ = std::max(200, static_cast<int>(ceil(omega_max * duration / Scalar(0.01))));
+    steps_ = std::max(200, static_cast<int>(ceil(omega_max * duration / Scalar(0.02))));
     step_ = duration / steps_;
     nodes_ = Matrix::Zero(3 * n, steps_ + 1);  // rows: delta, delta', delta''
     Vector x = Vector::Zero(2 * n);
@@ -104,8 +104,7 @@ class TwoLinkPlan {
       s.angle_accelerations(j) = joint[2];
     }
     interpolate(inside, s.deflection, s.deflection_rate);
-    if (t > 0 && t < duration_)
-      s.torque = dynamics(t, s.deflection, s.deflection_rate).torque;
+    if (t > 0 && t < duration_) s.torque = dynamics(t, s.deflection, s.deflection_rate).torque;
     Vector q(n + 2), qdot(n + 2);
     q << s.angles, s.deflection;
     qdot << s.angle_rates, s.deflection_rate;

@@ -2,8 +2,8 @@
 /// Rest-to-rest planning of the two-link arm (docs/two_link.md#planning): from (theta1, theta2) at rest to
 /// (theta1', theta2') at rest in T with every modelled forearm mode at rest at T, delta(T) = delta'(T) = 0. The model
 /// is nonlinear, so this is a two-point boundary-value problem: the joints follow the profiles (T7), the elbow with
-/// two free coefficients a mode, the deflection is integrated along them, and Newton's method on the 2n end conditions (T8),
-/// started from the plan of the arm linearised at the mid elbow angle (one linear solve), finds the coefficients.
+/// two free coefficients a mode, the deflection is integrated along them, and Newton's method on the 2n end conditions
+/// (T8), started from the plan of the arm linearised at the mid elbow angle (one linear solve), finds the coefficients.
 #pragma once
 
 #include <Eigen/Core>
@@ -59,9 +59,11 @@ Eigen::Matrix<Scalar, Eigen::Dynamic, 1> end_conditions(const TwoLinkPlan<Scalar
 
 // d(end conditions)/dc by forward differences, each step 1e-7 of the elbow's travel (or of 1 rad).
 template <class Scalar>
-Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> end_jacobian(
-    const TwoLinkModel<Scalar>& model, const TwoLinkMove<Scalar>& move, const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& c,
-    const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& at_c, const std::optional<Scalar>& linearized_elbow) {
+Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> end_jacobian(const TwoLinkModel<Scalar>& model,
+                                                                   const TwoLinkMove<Scalar>& move,
+                                                                   const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& c,
+                                                                   const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& at_c,
+                                                                   const std::optional<Scalar>& linearized_elbow) {
   using std::abs;
   const Eigen::Index size = c.size();
   Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> jacobian(at_c.size(), size);
@@ -80,11 +82,15 @@ void validate_move(const TwoLinkMove<Scalar>& move, const TwoLinkPlanOptions<Sca
   using boost::math::isfinite;
   for (int j = 0; j < 2; ++j) {
     const std::string index = "[" + std::to_string(j + 1) + "]";
-    flexarm::detail::require(isfinite(move.initial_angles(j)), "initial_angles" + index, move.initial_angles(j), "a finite angle");
-    flexarm::detail::require(isfinite(move.final_angles(j)), "final_angles" + index, move.final_angles(j), "a finite angle");
+    flexarm::detail::require(isfinite(move.initial_angles(j)), "initial_angles" + index, move.initial_angles(j),
+                             "a finite angle");
+    flexarm::detail::require(isfinite(move.final_angles(j)), "final_angles" + index, move.final_angles(j),
+                             "a finite angle");
   }
-  flexarm::detail::require(isfinite(move.duration) && move.duration > 0, "duration", move.duration, "a finite value > 0");
-  flexarm::detail::require(isfinite(options.tolerance) && options.tolerance > 0, "tolerance", options.tolerance, "a finite value > 0");
+  flexarm::detail::require(isfinite(move.duration) && move.duration > 0, "duration", move.duration,
+                           "a finite value > 0");
+  flexarm::detail::require(isfinite(options.tolerance) && options.tolerance > 0, "tolerance", options.tolerance,
+                           "a finite value > 0");
   flexarm::detail::require(options.max_iterations >= 1, "max_iterations", options.max_iterations, "at least 1");
 }
 
@@ -105,7 +111,8 @@ TwoLinkPlan<Scalar> plan_two_link_rest_to_rest(const TwoLinkModel<Scalar>& model
   const Scalar mid_elbow = (move.initial_angles(1) + move.final_angles(1)) / 2;
   // The linearised arm's end conditions are linear in c: one Newton step from c = 0 solves them.
   Vector c = Vector::Zero(2 * n);
-  const Vector linear_at_zero = planning::end_conditions(planning::plan_with(model, move, c, std::optional<Scalar>(mid_elbow)));
+  const Vector linear_at_zero =
+      planning::end_conditions(planning::plan_with(model, move, c, std::optional<Scalar>(mid_elbow)));
   c = -planning::end_jacobian(model, move, c, linear_at_zero, std::optional<Scalar>(mid_elbow))
            .completeOrthogonalDecomposition()
            .solve(linear_at_zero);
@@ -124,10 +131,12 @@ TwoLinkPlan<Scalar> plan_two_link_rest_to_rest(const TwoLinkModel<Scalar>& model
       return plan;
     }
     if (iteration == options.max_iterations || !isfinite(relative))
-      throw NumericalLimit("two-link rest-to-rest plan: Newton's method did not bring the forearm's modes to rest at "
-                           "T = " + detail::format_value(move.duration) + " s after " + std::to_string(iteration) +
-                           " iterations (relative end residual " + detail::format_value(relative) +
-                           "): allowed a longer T or a smaller move");
+      throw NumericalLimit(
+          "two-link rest-to-rest plan: Newton's method did not bring the forearm's modes to rest at "
+          "T = " +
+          detail::format_value(move.duration) + " s after " + std::to_string(iteration) +
+          " iterations (relative end residual " + detail::format_value(relative) +
+          "): allowed a longer T or a smaller move");
     const Vector step = -planning::end_jacobian(model, move, c, residual, std::optional<Scalar>())
                              .completeOrthogonalDecomposition()
                              .solve(residual);
