@@ -78,6 +78,8 @@ void add_plan_options(CLI::App& app, cli::PlanOptions& plan) {
       ->delimiter(',')->type_name("DEG");
   app.add_option("--to", plan.to_angles, "final angle [deg] (default 90); a two-link arm: shoulder,elbow (90,90)")
       ->delimiter(',')->type_name("DEG");
+  app.add_flag("--linearized", plan.linearized,
+               "a two-link arm: plan on the arm linearised at the mid elbow angle (docs/two_link.md#figures)");
   app.add_option("--degree", plan.degree, "degree of the design-output polynomial, odd (default 4 m n_e + 7: 19 for n_e = 3)")
       ->type_name("D");
   app.add_option("--robust", plan.robust, "robust order m: each mode factor raised to m (1, 2 or 3; default 1)")

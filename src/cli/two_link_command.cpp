@@ -83,9 +83,11 @@ TwoLinkJob prepare(const CommonOptions& common, const PlanOptions& options) {
   }
 }
 
-TwoLinkPlan<double> plan_of(const TwoLinkJob& job) {
+TwoLinkPlan<double> plan_of(const TwoLinkJob& job, bool linearized) {
+  two_link::TwoLinkPlanOptions<double> options;
+  options.linearized = linearized;
   try {
-    return two_link::plan_two_link_rest_to_rest(job.model, job.move);
+    return two_link::plan_two_link_rest_to_rest(job.model, job.move, options);
   } catch (const NumericalLimit& error) {
     throw Failure(error.what());
   }
@@ -137,6 +139,7 @@ std::string title_of(const two_link::TwoLinkMove<double>& move) {
 }  // namespace
 
 PlanOptions one_link_angles(const PlanOptions& options) {
+  if (options.linearized) throw UsageError("--linearized applies to a two-link arm (docs/two_link.md)");
   PlanOptions resolved = options;
   for (const auto& [list, flag, angle] : {std::make_tuple(&options.from_angles, "--from", &resolved.from_deg),
                                           std::make_tuple(&options.to_angles, "--to", &resolved.to_deg)}) {
@@ -152,7 +155,7 @@ PlanOptions one_link_angles(const PlanOptions& options) {
 
 void run_two_link_plan(const CommonOptions& common, const PlanOptions& options) {
   const TwoLinkJob job = prepare(common, options);
-  const TwoLinkPlan<double> plan = plan_of(job);
+  const TwoLinkPlan<double> plan = plan_of(job, options.linearized);
   Table table{columns(job.model.modes()), {}};
   for (double t : plan_times(plan.duration(), options.rate)) {
     const auto s = plan.evaluate(t);
@@ -169,7 +172,7 @@ void run_two_link_simulate(const CommonOptions& common, const PlanOptions& optio
   refuse(sim.disturbance_time || sim.disturbance_impulse || sim.replan_at, "--disturbance-*/--replan-at");
   if ((sim.kp > 0) != (sim.kd > 0)) throw UsageError("--kp and --kd go together (eq. (15) needs both > 0)");
   const TwoLinkJob job = prepare(common, options);
-  const TwoLinkPlan<double> plan = plan_of(job);
+  const TwoLinkPlan<double> plan = plan_of(job, options.linearized);
   const auto plant = sim.plant_modes ? TwoLinkModel<double>::from_arm(job.model.arm(), *sim.plant_modes) : job.model;
   const simulation::TwoLinkTorqueLaw law =
       sim.kp > 0 ? simulation::two_link_pd_feedforward_law(plan, plant, Eigen::Vector2d::Constant(sim.kp),
@@ -187,22 +190,32 @@ void run_two_link_simulate(const CommonOptions& common, const PlanOptions& optio
     throw Failure(error.what());
   }
   Table table{columns(plant.modes()), {}};
-  double peak_during = 0, peak_after = 0, joint_error = 0;
+  double peak_during = 0, peak_after = 0, joint_error = 0, residual_at_end = -1, joint_error_at_end = 0;
   for (const auto& s : run.samples) {
     append_row(table, s.time, s.torque, s.angles, s.angle_rates, s.deflection, s.deflection_rate, s.tip);
     const double deflection = s.deflection.cwiseAbs().maxCoeff();
     if (s.time < plan.duration()) {
       peak_during = std::max(peak_during, deflection);
-    } else {
-      peak_after = std::max(peak_after, deflection);
-      joint_error = std::max(joint_error, (s.angles - job.move.final_angles).cwiseAbs().maxCoeff());
+      continue;
     }
+    if (residual_at_end < 0) {  // the first sample at T: the modal amplitudes sqrt(delta^2 + (delta'/omega)^2)
+      residual_at_end = (s.deflection.array().square() +
+                         (s.deflection_rate.array() / plant.frequencies().array()).square())
+                            .sqrt()
+                            .maxCoeff();
+      joint_error_at_end = (s.angles - job.move.final_angles).cwiseAbs().maxCoeff();
+    }
+    peak_after = std::max(peak_after, deflection);
+    joint_error = std::max(joint_error, (s.angles - job.move.final_angles).cwiseAbs().maxCoeff());
   }
   write(common, table, title_of(job.move));
+  const auto relative = [peak_during](double value) { return format_number(peak_during > 0 ? value / peak_during : 0); };
   std::ostream& report = written_in_place(common.output) ? *common.err : *common.out;
-  report << "two-link plan: " << plan.newton_iterations() << " Newton iteration(s); after T: largest deflection "
-         << format_number(peak_after) << " (" << format_number(peak_during > 0 ? peak_after / peak_during : 0)
-         << " of the move's), largest joint error " << format_number(joint_error) << " rad\n"
+  report << "two-link plan (" << (options.linearized ? "linearised model" : "nonlinear model, ")
+         << (options.linearized ? "" : std::to_string(plan.newton_iterations()) + " Newton iteration(s)")
+         << "): at T modal residual " << relative(std::max(residual_at_end, 0.0)) << " of the peak deflection, joint "
+         << "error " << format_number(joint_error_at_end) << " rad; after T largest deflection "
+         << relative(peak_after) << " of the peak, joint error " << format_number(joint_error) << " rad\n"
          << std::flush;
 }
 

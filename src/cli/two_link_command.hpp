@@ -7,7 +7,8 @@
 
 namespace flexarm::cli {
 
-/// `options` with from_deg/to_deg set from --from/--to. @throws UsageError for a list that is not one angle.
+/// `options` with from_deg/to_deg set from --from/--to. @throws UsageError for a list that is not one angle, or for
+/// --linearized (two links only).
 PlanOptions one_link_angles(const PlanOptions& options);
 
 /// The rest-to-rest plan of the two-link arm, as CSV t,tau1,tau2,theta1,theta2,theta1_dot,theta2_dot,

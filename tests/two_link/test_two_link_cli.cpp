@@ -64,7 +64,7 @@ TEST_CASE("flexarm simulate with a two-link file: the run ends at rest and the r
   const auto result = run(
       {"simulate", "--params", kArm, "--to", "30,-45", "--time", "1.5", "--rate", "200", "--kp", "20", "--kd", "2"});
   REQUIRE(result.status == 0);
-  CHECK(result.err.find("after T: largest deflection") != std::string::npos);
+  CHECK(result.err.find("at T modal residual") != std::string::npos);
   const Csv csv = parse_csv(result.out);
   CHECK(std::abs(column(csv, "theta2").back() + M_PI / 4) < 1e-6);  // eq. (15) holds the goal, 1 s after T
 }
@@ -89,6 +89,7 @@ TEST_CASE("flexarm with a two-link file: bad input gets one line naming the fiel
       {{"simulate", "--to", "30,60"}, 2, "--to has 2 values: allowed 1"},
       {{"plan", "--params", kArm, "--payload-mass", "1"}, 2, "--payload-mass sets a one-link key"},
       {{"plan", "--params", kArm, "--degree", "11"}, 2, "--degree applies to a one-link arm"},
+      {{"plan", "--linearized"}, 2, "--linearized applies to a two-link arm"},
       {{"modes", "--params", kArm}, 1, "a two-link arm (links:), which only flexarm plan and simulate take"},
       {{"plan", "--params", bad}, 1, "bad.yaml:5: links[2].linear_density = -2 is invalid: allowed a finite value > 0"},
       {{"plan", "--params", missing}, 1, "missing key links[1].inertia"},
