@@ -6,6 +6,7 @@
 #include <flexarm/simulation/two_link_laws.hpp>
 #include <flexarm/two_link/two_link.hpp>
 #include <memory>
+#include <optional>
 #include <tuple>
 
 #include "cli_error.hpp"
@@ -75,10 +76,22 @@ TwoLinkJob prepare(const CommonOptions& common, const PlanOptions& options) {
   move.final_angles = angles_of(options.to_angles, "--to", Eigen::Vector2d::Constant(90 * kDegree), common.params_file);
   move.duration = options.time;
   plan_times(options.time, options.rate);  // a grid too large fails before any work
-  const auto arm = read_two_link_file(common.params_file);
+  const TwoLinkInput input = read_two_link_file(common.params_file);
+  const int modes = common.modes.value_or(2);
+  std::optional<Eigen::VectorXd> damping;
+  if (!input.damping.empty()) {
+    if (input.damping.size() != 1 && input.damping.size() != static_cast<std::size_t>(modes))
+      throw Failure(input.damping_where + ": links[2].damping lists " + std::to_string(input.damping.size()) +
+                    " ratios for " + std::to_string(modes) + " modes: allowed 1 (for all) or one a mode");
+    damping = Eigen::VectorXd(modes);
+    for (int i = 0; i < modes; ++i)
+      (*damping)(i) = input.damping.size() == 1 ? input.damping.front() : input.damping[static_cast<std::size_t>(i)];
+  }
   try {
-    return {TwoLinkModel<double>::from_arm(arm, common.modes.value_or(2)), move};
+    return {TwoLinkModel<double>::from_arm(input.arm, modes, damping), move};
   } catch (const InvalidInput& error) {
+    if (error.field().rfind("damping", 0) == 0)
+      throw Failure(input.damping_where + ": links[2]." + std::string(error.what()));
     throw UsageError("--" + std::string(error.what()));
   }
 }
@@ -173,7 +186,15 @@ void run_two_link_simulate(const CommonOptions& common, const PlanOptions& optio
   if ((sim.kp > 0) != (sim.kd > 0)) throw UsageError("--kp and --kd go together (eq. (15) needs both > 0)");
   const TwoLinkJob job = prepare(common, options);
   const TwoLinkPlan<double> plan = plan_of(job, options.linearized);
-  const auto plant = sim.plant_modes ? TwoLinkModel<double>::from_arm(job.model.arm(), *sim.plant_modes) : job.model;
+  // A plant of another mode count keeps the model's damping for the modes they share, the rest undamped.
+  std::optional<Eigen::VectorXd> plant_damping;
+  if (sim.plant_modes) {
+    plant_damping = Eigen::VectorXd::Zero(*sim.plant_modes);
+    const Eigen::Index shared = std::min<Eigen::Index>(*sim.plant_modes, job.model.modes());
+    plant_damping->head(shared) = job.model.damping().head(shared);
+  }
+  const auto plant =
+      sim.plant_modes ? TwoLinkModel<double>::from_arm(job.model.arm(), *sim.plant_modes, plant_damping) : job.model;
   const simulation::TwoLinkTorqueLaw law =
       sim.kp > 0 ? simulation::two_link_pd_feedforward_law(plan, plant, Eigen::Vector2d::Constant(sim.kp),
                                                            Eigen::Vector2d::Constant(sim.kd))

@@ -59,7 +59,7 @@ bool is_two_link_file(const std::string& path) {
   return root.IsMap() && root["links"];
 }
 
-two_link::TwoLinkParameters<double> read_two_link_file(const std::string& path) {
+TwoLinkInput read_two_link_file(const std::string& path) {
   const YAML::Node root = load(path);
   for (const auto& entry : root)
     if (entry.first.Scalar() != "links")
@@ -70,6 +70,7 @@ two_link::TwoLinkParameters<double> read_two_link_file(const std::string& path) 
     throw Failure(located(path, links.Mark()) + ": links must list 2 links (the rigid upper arm, then the flexible " +
                   "forearm), got " + (links.IsSequence() ? std::to_string(links.size()) : std::string("no list")));
   Data data;
+  std::vector<double> damping;
   std::map<std::string, std::string> where;  // file field -> file:line, for range errors
   for (std::size_t k = 0; k < 2; ++k) {
     const YAML::Node link = links[k];
@@ -78,15 +79,26 @@ two_link::TwoLinkParameters<double> read_two_link_file(const std::string& path) 
       throw Failure(located(path, link.Mark()) + ": " + prefix.substr(0, 8) + " must be a mapping of keys");
     const std::vector<LinkKey>& keys = k == 0 ? kUpperArmKeys : kForearmKeys;
     std::vector<std::string> names;
-    names.reserve(keys.size());
+    names.reserve(keys.size() + 1);
     for (const auto& key : keys) names.emplace_back(key.name);
+    if (k == 1) names.emplace_back("damping");
     for (const auto& entry : link) {
       const std::string name = entry.first.Scalar(), at = located(path, entry.first.Mark());
+      if (where.count(prefix + name)) throw Failure(at + ": key '" + prefix + name + "' appears twice");
+      if (k == 1 && name == "damping") {  // zeta_i of the forearm's modes: a number or a list
+        if (entry.second.IsSequence() && entry.second.size() == 0)
+          throw Failure(at + ": " + prefix + name + " must list at least one ratio");
+        if (entry.second.IsSequence())
+          for (const auto& ratio : entry.second) damping.push_back(number_of(ratio, at, prefix + name));
+        else
+          damping.push_back(number_of(entry.second, at, prefix + name));
+        where[prefix + name] = at;
+        continue;
+      }
       const auto key =
           std::find_if(keys.begin(), keys.end(), [&](const LinkKey& candidate) { return name == candidate.name; });
       if (key == keys.end())
         throw Failure(at + ": unknown key '" + prefix + name + "' (did you mean '" + nearest(name, names) + "'?)");
-      if (where.count(prefix + name)) throw Failure(at + ": key '" + prefix + name + "' appears twice");
       const double value = number_of(entry.second, at, prefix + name);
       if (key->field)
         data.*(key->field) = value;
@@ -98,8 +110,9 @@ two_link::TwoLinkParameters<double> read_two_link_file(const std::string& path) 
       if (key.required && !where.count(prefix + key.name))
         throw Failure(located(path, link.Mark()) + ": missing key " + prefix + key.name);
   }
+  const auto damping_at = where.find("links[2].damping");
   try {
-    return two_link::TwoLinkParameters<double>(data);
+    return {two_link::TwoLinkParameters<double>(data), damping, damping_at != where.end() ? damping_at->second : path};
   } catch (const InvalidInput& error) {
     const std::string field = file_field(error.field());
     std::string message = error.what();

@@ -69,6 +69,21 @@ TEST_CASE("flexarm simulate with a two-link file: the run ends at rest and the r
   CHECK(std::abs(column(csv, "theta2").back() + M_PI / 4) < 1e-6);  // eq. (15) holds the goal, 1 s after T
 }
 
+TEST_CASE("flexarm simulate with a two-link file's damping: the damped plan ends at rest too") {
+  const std::string folder = scratch_folder("two-link-damped");
+  const std::string damped = folder + "/damped.yaml";
+  // The ratios De Luca et al. (CDC 1990) measured on the laboratory arm.
+  std::ofstream(damped) << "links:\n  - length: 0.3\n    inertia: 0.28\n  - length: 0.7\n    linear_density: 2.65\n"
+                           "    flexural_rigidity: 2.4\n    hub_inertia: 6.35e-4\n    damping: [0.07, 0.03]\n";
+  const auto result = run({"simulate", "--params", damped, "--to", "90,90", "--time", "2", "--rate", "100", "--settle",
+                           "0", "-o", folder + "/run.csv"});
+  REQUIRE(result.status == 0);
+  const auto at = result.out.find("at T modal residual ");
+  REQUIRE(at != std::string::npos);
+  // CVODE at the tool's rtol 1e-10: the floor is ~1e-8 of the peak deflection.
+  CHECK(std::stod(result.out.substr(at + 20)) < 1e-6);
+}
+
 TEST_CASE("flexarm with a two-link file: bad input gets one line naming the field, and no file") {
   const std::string folder = scratch_folder("two-link-errors");
   const std::string out = folder + "/never.csv";
@@ -77,9 +92,11 @@ TEST_CASE("flexarm with a two-link file: bad input gets one line naming the fiel
     int status;
     std::string message;
   };
-  const std::string bad = folder + "/bad.yaml", missing = folder + "/missing.yaml";
+  const std::string bad = folder + "/bad.yaml", missing = folder + "/missing.yaml", damped = folder + "/damped.yaml";
   std::ofstream(bad) << "links:\n  - length: 0.3\n    inertia: 0.28\n  - length: 0.7\n    linear_density: -2\n"
                         "    flexural_rigidity: 2.4\n";
+  std::ofstream(damped) << "links:\n  - length: 0.3\n    inertia: 0.28\n  - length: 0.7\n    linear_density: 2.65\n"
+                           "    flexural_rigidity: 2.4\n    damping: [0.07, 0.03, 0.01]\n";
   std::ofstream(missing)
       << "links:\n  - length: 0.3\n  - length: 0.7\n    linear_density: 2\n    flexural_rigidity: 2\n";
   const std::vector<Case> cases = {
@@ -93,6 +110,7 @@ TEST_CASE("flexarm with a two-link file: bad input gets one line naming the fiel
       {{"modes", "--params", kArm}, 1, "a two-link arm (links:), which only flexarm plan and simulate take"},
       {{"plan", "--params", bad}, 1, "bad.yaml:5: links[2].linear_density = -2 is invalid: allowed a finite value > 0"},
       {{"plan", "--params", missing}, 1, "missing key links[1].inertia"},
+      {{"plan", "--params", damped}, 1, "damped.yaml:7: links[2].damping lists 3 ratios for 2 modes"},
   };
   for (const auto& c : cases) {
     std::vector<std::string> args = c.args;
