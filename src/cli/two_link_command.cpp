@@ -220,23 +220,25 @@ void run_two_link_simulate(const CommonOptions& common, const PlanOptions& optio
       continue;
     }
     if (residual_at_end < 0) {  // the first sample at T: the modal amplitudes sqrt(delta^2 + (delta'/omega)^2)
-      residual_at_end = (s.deflection.array().square() +
-                         (s.deflection_rate.array() / plant.frequencies().array()).square())
-                            .sqrt()
-                            .maxCoeff();
+      residual_at_end =
+          (s.deflection.array().square() + (s.deflection_rate.array() / plant.frequencies().array()).square())
+              .sqrt()
+              .maxCoeff();
       joint_error_at_end = (s.angles - job.move.final_angles).cwiseAbs().maxCoeff();
     }
     peak_after = std::max(peak_after, deflection);
     joint_error = std::max(joint_error, (s.angles - job.move.final_angles).cwiseAbs().maxCoeff());
   }
   write(common, table, title_of(job.move));
-  const auto relative = [peak_during](double value) { return format_number(peak_during > 0 ? value / peak_during : 0); };
+  const auto relative = [peak_during](double value) {
+    return format_number(peak_during > 0 ? value / peak_during : 0);
+  };
   std::ostream& report = written_in_place(common.output) ? *common.err : *common.out;
   report << "two-link plan (" << (options.linearized ? "linearised model" : "nonlinear model, ")
          << (options.linearized ? "" : std::to_string(plan.newton_iterations()) + " Newton iteration(s)")
          << "): at T modal residual " << relative(std::max(residual_at_end, 0.0)) << " of the peak deflection, joint "
-         << "error " << format_number(joint_error_at_end) << " rad; after T largest deflection "
-         << relative(peak_after) << " of the peak, joint error " << format_number(joint_error) << " rad\n"
+         << "error " << format_number(joint_error_at_end) << " rad; after T largest deflection " << relative(peak_after)
+         << " of the peak, joint error " << format_number(joint_error) << " rad\n"
          << std::flush;
 }
 

@@ -120,6 +120,58 @@ TEST_CASE("two-link simulator: no torque, no damping: the energy T + V stays con
   CHECK(std::abs(result.samples.back().angles(1) - 1.0) > 0.5);
 }
 
+TEST_CASE("two-link simulator: with torques and damping, the energy changes by the power q'^T (B tau - D q')") {
+  const int modes = 3;
+  const Eigen::VectorXd zeta = (Eigen::VectorXd(modes) << 0.07, 0.03, 0.01).finished();
+  const auto model = TwoLinkModel<double>::from_arm(laboratory_two_link_arm<double>(), modes, zeta);
+  const TwoLinkTorqueLaw law = [](double t, const TwoLinkState<double>&) {
+    return Eigen::Vector2d(0.8 * std::sin(2 * t), -0.3 * std::cos(5 * t));
+  };
+  SimulationOptions options;
+  options.method = Method::adams;
+  options.relative_tolerance = 1e-13;
+  options.absolute_tolerance = 1e-15;
+  const int intervals = 4000;  // Simpson's rule on the sampled power, h = 0.5 ms against the 3rd mode's 34 ms period
+  const auto run = simulate_two_link(model, law, TwoLinkState<double>::rest({0.3, 0.5}, modes),
+                                     uniform_times(0, 2, intervals), options);
+  std::vector<double> power, dissipation;
+  for (const auto& s : run.samples) {
+    Eigen::VectorXd qdot(modes + 2);
+    qdot << s.angle_rates, s.deflection_rate;
+    const double damping = qdot.dot(model.elastic_and_damping_forces(Eigen::VectorXd::Zero(modes + 2), qdot));
+    power.push_back(qdot.dot(model.input_matrix() * s.torque) - damping);
+    dissipation.push_back(damping);
+  }
+  const auto simpson = [&](const std::vector<double>& f) {
+    const double h = 2.0 / intervals;
+    double sum = 0;
+    for (std::size_t k = 0; k + 2 < f.size(); k += 2) sum += h / 3 * (f[k] + 4 * f[k + 1] + f[k + 2]);
+    return sum;
+  };
+  const double change = run.samples.back().energy - run.samples.front().energy, work = simpson(power);
+  INFO("energy change " << change << " J, work " << work << " J (difference " << change - work << "), dissipated "
+                        << simpson(dissipation) << " J");
+  // CVODE at rtol 1e-13 and Simpson's rule ((omega_3 h)^4 / 180 ~ 4e-7 of the oscillating part): measured 7e-10
+  // of the change, checked to 1e-8.
+  CHECK(std::abs(change - work) < 1e-8 * std::abs(change));
+  // The check sees D: the dissipated energy is far above that tolerance.
+  CHECK(simpson(dissipation) > 1e-4 * std::abs(change));
+}
+
+TEST_CASE("two-link model: the tip (T1) at the forearm's deflection w(l2) = sum phi_i(l2) delta_i of the beam modes") {
+  const auto arm = laboratory_two_link_arm<double>();
+  const auto model = TwoLinkModel<double>::from_arm(arm, 3);
+  const flexarm::BeamModes<double> beam(arm.forearm(), 3);
+  Eigen::VectorXd q(5), delta(3);
+  delta << 0.01, -0.004, 0.002;
+  q << 0.7, -1.2, delta;
+  const double alpha = 0.7 - 1.2, w = beam.deflection(0.7, delta);  // the mode shapes evaluated at l2
+  const Eigen::Vector2d expected(0.3 * std::cos(0.7) + 0.7 * std::cos(alpha) - w * std::sin(alpha),
+                                 0.3 * std::sin(0.7) + 0.7 * std::sin(alpha) + w * std::cos(alpha));
+  // tip_values() come from the boundary conditions, shape() from the bounded form: equal to rounding.
+  CHECK((model.tip_position(q) - expected).cwiseAbs().maxCoeff() < 1e-14);
+}
+
 TEST_CASE("two-link model linearised at a fixed elbow angle: frequencies of a finite-element model of the whole arm") {
   const auto arm = laboratory_two_link_arm<double>();
   const double theta2 = GENERATE(0.0, 1.0, 2.5);
