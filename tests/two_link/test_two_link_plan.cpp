@@ -179,3 +179,27 @@ TEST_CASE("two-link eq. (15) law: gains must be finite and > 0") {
   CHECK_THROWS_WITH(two_link_pd_feedforward_law(plan, model, Eigen::Vector2d(1, -2), Eigen::Vector2d(1, 1)),
                     "kp[2] = -2 is invalid: allowed a finite value > 0");
 }
+
+// Every member compiles for long double too (the core's scalar types).
+template class flexarm::two_link::TwoLinkModel<long double>;
+template class flexarm::two_link::TwoLinkPlan<long double>;
+
+TEST_CASE("two-link plan in long double: the same move, its end state at rest to long double's precision") {
+  const auto model = TwoLinkModel<long double>::from_arm(laboratory_two_link_arm<long double>(), 2);
+  TwoLinkMove<long double> move;
+  move.final_angles << 1.5707963267948966192313216916397514L, 1.0L;
+  move.duration = 1.5L;
+  const auto wide = plan_two_link_rest_to_rest(model, move, TwoLinkPlanOptions<long double>{1e-15L, 25, false});
+  // 64-bit mantissa: Newton reaches 1e-15 of the end conditions' scale (measured 3e-18), beyond double's reach.
+  CHECK(wide.end_residual() < 1e-15L);
+  const auto narrow = plan_two_link_rest_to_rest(TwoLinkModel<double>::from_arm(laboratory_two_link_arm<double>(), 2),
+                                                 move_of(0, 0, 90, 1.0 / degree, 1.5));
+  // The two plans' torques (~1 N m) agree to double's planning tolerance and rounding: measured 6e-13 N m.
+  for (double t : {0.3, 0.75, 1.2}) {
+    const auto a = wide.evaluate(static_cast<long double>(t));
+    const auto b = narrow.evaluate(t);
+    INFO("t = " << t << " s: tau1, tau2 differ by " << static_cast<double>(a.torque(0)) - b.torque(0) << ", "
+                << static_cast<double>(a.torque(1)) - b.torque(1) << " N m");
+    for (int j = 0; j < 2; ++j) CHECK(std::abs(static_cast<double>(a.torque(j)) - b.torque(j)) < 1e-11);
+  }
+}
