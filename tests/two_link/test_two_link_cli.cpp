@@ -1,7 +1,10 @@
 // flexarm plan and simulate with a two-link file, as a user runs them: the CSV the tool writes, its torques applied
 // to CVODE's nonlinear model, and the one-line errors for bad input (no partial file).
 #include <catch2/catch.hpp>
+
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <flexarm/simulation/two_link_simulator.hpp>
 #include <flexarm/two_link/model.hpp>
 

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/QR>
+#include <boost/math/special_functions/fpclassify.hpp>
 #include <array>
 #include <cmath>
 #include <string>
