@@ -54,6 +54,9 @@ if(TARGET flexarm_simulation)
   flexarm_python_bind(src/simulation.cpp FLEXARM_PYTHON_SIMULATION flexarm_simulation
     SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
     SUNDIALS::sunlinsoldense_shared)
+  if(FLEXARM_PYTHON_OPTIONAL_PARTS)
+    target_sources(_flexarm PRIVATE src/two_link_simulation.cpp)
+  endif()
 endif()
 if(TARGET flexarm_optimization)
   find_package(PkgConfig REQUIRED)

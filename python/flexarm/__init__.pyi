@@ -65,6 +65,10 @@ class TwoLinkPlan:
 def plan_two_link(arm: TwoLinkArm, final_angles: ArrayLike, duration: float,
                   initial_angles: ArrayLike = ..., modes: int = 2) -> TwoLinkPlan: ...
 
+def simulate_two_link(plan: TwoLinkPlan, times: ArrayLike, kp: Optional[float] = None, kd: Optional[float] = None,
+                      plant_modes: Optional[int] = None, relative_tolerance: float = 1e-10,
+                      absolute_tolerance: float = 1e-12) -> Dict[str, Any]: ...
+
 class ModalModel:
     def __init__(self, total_inertia: float, frequencies: ArrayLike, input_gains: ArrayLike,
                  tip_gains: Optional[ArrayLike] = None, damping: Optional[ArrayLike] = None) -> None: ...

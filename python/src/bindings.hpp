@@ -36,6 +36,7 @@ void bind_identification(py::module_& module);
 void bind_parameters(py::module_& module);
 void bind_shaping(py::module_& module);
 void bind_two_link(py::module_& module);
+void bind_two_link_simulation(py::module_& module);  // part of the simulation (two_link_simulation.cpp)
 
 /// plan.torque(t) and plan.sample(t) (plan.cpp), also for the objects that carry a plan (the optimal results).
 py::object plan_torque(const Plan<double>& plan, const py::object& t);

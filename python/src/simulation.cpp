@@ -149,6 +149,7 @@ void bind_simulation(py::module_& module) {
              },
              py::arg("plant"), py::arg("deflection"), py::arg("deflection_rate"),
              "1/2 sum (delta_i'^2 + omega_i^2 delta_i^2): the plant's vibration energy per unit modal mass.");
+  bind_two_link_simulation(module);
 }
 
 }  // namespace flexarm::python

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "bindings.hpp"
+#include "two_link_columns.hpp"
 
 namespace flexarm::python {
 namespace {
@@ -43,32 +44,17 @@ TwoLinkPlan plan_two_link(const TwoLinkArm& arm, const DoubleArray& final_angles
 // The plan at each time: the CSV's columns, delta and delta' as (times, modes) arrays.
 py::dict sample(const TwoLinkPlan& plan, const DoubleArray& times) {
   const Eigen::VectorXd t = to_vector(times, "t");
-  const auto count = static_cast<py::ssize_t>(t.size());
-  const int n = plan.model().modes();
-  const char* keys[] = {"t", "tau1", "tau2", "theta1", "theta2", "theta1_dot", "theta2_dot", "x", "y"};
-  std::vector<py::array_t<double>> columns;
-  py::dict out;
-  for (const char* key : keys) {
-    columns.emplace_back(count);
-    out[key] = columns.back();
-  }
-  py::array_t<double> delta({count, static_cast<py::ssize_t>(n)}), delta_dot({count, static_cast<py::ssize_t>(n)});
-  auto d = delta.mutable_unchecked<2>();
-  auto dd = delta_dot.mutable_unchecked<2>();
-  for (py::ssize_t j = 0; j < count; ++j) {
-    const auto s = plan.evaluate(t(j));
-    const std::array<double, 9> values{t(j),        s.torque(0),      s.torque(1),      s.angles(0),
-                                       s.angles(1), s.angle_rates(0), s.angle_rates(1), s.tip(0),
-                                       s.tip(1)};
-    for (std::size_t k = 0; k < values.size(); ++k) columns[k].mutable_at(j) = values[k];
-    for (int i = 0; i < n; ++i) {
-      d(j, i) = s.deflection(i);
-      dd(j, i) = s.deflection_rate(i);
-    }
-  }
-  out["delta"] = delta;
-  out["delta_dot"] = delta_dot;
-  return out;
+  two_link::TwoLinkPlanSample<double> s;
+  return two_link_columns(
+      std::array<const char*, 9>{"t", "tau1", "tau2", "theta1", "theta2", "theta1_dot", "theta2_dot", "x", "y"},
+      static_cast<py::ssize_t>(t.size()), plan.model().modes(),
+      [&](py::ssize_t j, std::array<double, 9>& values, const Eigen::VectorXd*& delta, const Eigen::VectorXd*& rate) {
+        s = plan.evaluate(t(j));
+        values = {t(j),     s.torque(0), s.torque(1), s.angles(0), s.angles(1), s.angle_rates(0), s.angle_rates(1),
+                  s.tip(0), s.tip(1)};
+        delta = &s.deflection;
+        rate = &s.deflection_rate;
+      });
 }
 
 }  // namespace

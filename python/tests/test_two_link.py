@@ -35,3 +35,18 @@ def test_bad_input_names_the_field():
     assert "duration = -1" in message_of(lambda: flexarm.plan_two_link(arm, [1, 2], -1.0))
     forearm = flexarm.ArmParameters(0.7, 2.65, 2.4)
     assert "upper_arm_length = 0" in message_of(lambda: flexarm.TwoLinkArm(0.0, 0.28, forearm))
+
+
+@pytest.mark.skipif(not flexarm.features["simulation"], reason="the simulation is not built")
+def test_simulate_two_link_ends_at_rest():
+    arm = flexarm.laboratory_two_link_arm()
+    plan = flexarm.plan_two_link(arm, [np.pi / 2, np.pi / 2], 2.0)
+    run = flexarm.simulate_two_link(plan, np.linspace(0, 2, 201), relative_tolerance=1e-12, absolute_tolerance=1e-14)
+    peak = np.abs(run["delta"]).max()
+    # CVODE on the nonlinear model, open loop: the end state at rest to 1e-6 of the move and of the peak deflection
+    np.testing.assert_allclose([run["theta1"][-1], run["theta2"][-1]], [np.pi / 2, np.pi / 2], rtol=0, atol=1e-6)
+    assert np.abs(run["delta"][-1]).max() < 1e-6 * peak
+    assert run["delta"].shape == (201, 2)
+    held = flexarm.simulate_two_link(plan, np.linspace(0, 3, 31), kp=20.0, kd=2.0, plant_modes=3)
+    assert held["delta"].shape == (31, 3)
+    assert "kp and kd go together" in message_of(lambda: flexarm.simulate_two_link(plan, [0.0, 1.0], kp=1.0))
