@@ -216,17 +216,8 @@ class Plan {
     const int n = model_.modes();
     Eigen::Matrix<Scalar, kQuantities, 1, 0, kMaxQuantities, 1> values(coefficients_.rows());
     if (parity_split_) {
-      // Odd rows take T_1, T_3, ... (plus their constant), even rows T_0/2, T_2, ...: half the products.
-      Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, kMaxCoefficients / 2 + 1, 1> odd_basis(odd_table_.cols()),
-          even_basis(even_table_.cols());
-      detail::parity_basis(u, odd_basis, even_basis);
-      Eigen::Matrix<Scalar, kOddRows, 1, 0, kMaxOddRows, 1> odd_values = odd_constants_;
-      Eigen::Matrix<Scalar, kEvenRows, 1, 0, kMaxEvenRows, 1> even_values(even_table_.rows());
-      detail::accumulate<Modes>(odd_table_, odd_basis, odd_values);
-      even_values.setZero();
-      detail::accumulate<Modes>(even_table_, even_basis, even_values);
-      values.head(odd_table_.rows()) = odd_values;
-      values.tail(even_table_.rows()) = even_values;
+      detail::parity_split_values<Modes, kMaxCoefficients / 2 + 1, kMaxOddRows, kMaxEvenRows>(
+          odd_table_, even_table_, odd_constants_, u, values);
     } else {
       const Eigen::Index count = degree_ + 1;
       Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, kMaxCoefficients, 1> basis(count);
@@ -234,7 +225,6 @@ class Plan {
       values.setZero();
       detail::accumulate<Modes>(coefficients_.middleCols(piece * count, count), basis, values);
     }
-
     out.time = t;
     detail::load_sample(values, out, n);
     if (status != EvalStatus::ok) {

@@ -37,6 +37,23 @@ void accumulate(const Table& table, const Basis& basis, Values& values) noexcept
   }
 }
 
+/// Every row's value at u from a symmetric plan's packed tables: odd rows take T_1, T_3, ... (plus their constant),
+/// even rows T_0/2, T_2, ...: half the products. `values` holds the odd rows, then the even ones. The Max sizes
+/// bound the scratch vectors, so that nothing is allocated for a run-time mode count.
+template <int Modes, int MaxBasis, int MaxOddRows, int MaxEvenRows, class OddTable, class EvenTable, class OddConstants, class Scalar, class Values>
+void parity_split_values(const OddTable& odd_table, const EvenTable& even_table, const OddConstants& odd_constants,
+                         const Scalar& u, Values& values) noexcept {
+  Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, MaxBasis, 1> odd_basis(odd_table.cols()), even_basis(even_table.cols());
+  parity_basis(u, odd_basis, even_basis);
+  Eigen::Matrix<Scalar, OddTable::RowsAtCompileTime, 1, 0, MaxOddRows, 1> odd_values = odd_constants;
+  Eigen::Matrix<Scalar, EvenTable::RowsAtCompileTime, 1, 0, MaxEvenRows, 1> even_values(even_table.rows());
+  accumulate<Modes>(odd_table, odd_basis, odd_values);
+  even_values.setZero();
+  accumulate<Modes>(even_table, even_basis, even_values);
+  values.head(odd_table.rows()) = odd_values;
+  values.tail(even_table.rows()) = even_values;
+}
+
 /// A sample sums at most sum |c_k| per row (|T_k(u)| <= 1), Clenshaw's recurrence up to (degree + 1) times that:
 /// the bound must be finite too, or a sample could overflow although every coefficient is finite.
 /// @throws NumericalLimit when it is not.
