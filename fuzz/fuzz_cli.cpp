@@ -4,8 +4,9 @@
 //
 // To keep each run short and inside a scratch folder: '/' in an argument becomes '_' (every path is a name in the
 // scratch folder, which holds arm.yaml and identified.yaml and is emptied of anything else after each run), gnuplot
-// is a program that does not exist, `figures` (ten simulations, minutes) is skipped, and so are --time, --settle
-// or --rate values that ask for more than ~10^5 samples (a legitimate but slow request; up to 5e7 samples are allowed).
+// is a program that does not exist, `figures` (ten simulations, minutes), `compare` and the optimal profiles (LP
+// searches) are skipped, and so are --time, --settle or --rate values that ask for more than ~10^5 samples (a
+// legitimate but slow request; up to 5e7 samples are allowed).
 #include <dirent.h>
 #include <unistd.h>
 
@@ -48,7 +49,11 @@ double number_in(const std::string& argument) {
 bool too_slow(const std::vector<std::string>& arguments) {
   for (std::size_t k = 0; k < arguments.size(); ++k) {
     const std::string& a = arguments[k];
-    if (a == "figures") return true;
+    // figures: ten simulations; the optimiser's LP searches (a robust minimum time over six modes takes seconds in
+    // release, minutes under the sanitizers): slow by design, their bad input is covered by test_cli_errors.
+    if (a == "figures" || a == "compare" || a.find("min-time") != std::string::npos ||
+        a.find("min-peak") != std::string::npos)
+      return true;
     for (const char* flag : {"--time", "--settle", "--rate"}) {
       const std::string name = flag;
       if (a.rfind(name, 0) != 0) continue;

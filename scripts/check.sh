@@ -4,7 +4,8 @@
 #      -Werror), leaving out test_planner_multiprecision (the slowest to compile; the release run has it);
 #   2. clang-tidy (.clang-tidy) on the project's own .cpp files in src/ and fuzz/;
 #   3. cppcheck (warning, performance, portability) on src/, tests/, bench/, fuzz/, python/src/, embedded/ and docs/;
-#   4. each libFuzzer target (the `fuzz` preset) for FLEXARM_FUZZ_SECONDS (default 20) on its corpus in fuzz/corpus/.
+#   4. each libFuzzer target (built by the `asan` preset beside the tests) for FLEXARM_FUZZ_SECONDS (default 20) on
+#      its corpus in fuzz/corpus/.
 # Each step prints its wall time; any finding fails the script.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -25,10 +26,8 @@ sanitizers() {
 }
 
 tidy() {
-  cmake --preset fuzz >/dev/null  # compile commands for fuzz/ (configure only; built in the fuzz step)
-  # Compile commands: the asan build's for src/ (clang), the fuzz preset's for fuzz/.
-  { printf '%s\n' src/*/*.cpp | xargs -P 2 -n 4 clang-tidy -p build/asan --quiet 2>&1
-    printf '%s\n' fuzz/*.cpp | xargs -P 2 -n 2 clang-tidy -p build/fuzz --quiet 2>&1; } |
+  # Compile commands: the asan build's (clang), for src/ and fuzz/ alike.
+  { printf '%s\n' src/*/*.cpp fuzz/*.cpp | xargs -P 2 -n 4 clang-tidy -p build/asan --quiet 2>&1; } |
     { grep -v -e '^[0-9]* warnings\? generated\.$' -e '^Suppressed [0-9]* warnings' \
              -e '^Use -header-filter=' -e '^$' || true; } > build/asan/clang-tidy.log
   if [ -s build/asan/clang-tidy.log ]; then cat build/asan/clang-tidy.log >&2; return 1; fi
@@ -40,17 +39,15 @@ static_analysis() {  # all of the project's own code
     src tests bench fuzz python/src embedded docs/example_plan.cpp
 }
 
-fuzz() {
-  cmake --preset fuzz >/dev/null
-  cmake --build --preset fuzz
+fuzz() {  # the targets the sanitizer build made
   local target work
   for target in parameters cli planner; do
     work=$(mktemp -d)  # new inputs go here, not into the repository's corpus
     # Absolute paths: fuzz_cli works in a scratch folder of its own.
-    build/fuzz/fuzz/fuzz_$target -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 \
-      -artifact_prefix="$PWD/build/fuzz/$target-" -print_final_stats=1 "$work" "$PWD/fuzz/corpus/$target" \
-      2> "build/fuzz/$target.log" || { tail -n 60 "build/fuzz/$target.log" >&2; rm -rf "$work"; return 1; }
-    grep -h -e '^stat::number_of_executed_units' "build/fuzz/$target.log" | sed "s/^/fuzz_$target: /" >&2
+    build/asan/fuzz/fuzz_$target -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 \
+      -artifact_prefix="$PWD/build/asan/fuzz-$target-" -print_final_stats=1 "$work" "$PWD/fuzz/corpus/$target" \
+      2> "build/asan/fuzz-$target.log" || { tail -n 60 "build/asan/fuzz-$target.log" >&2; rm -rf "$work"; return 1; }
+    grep -h -e '^stat::number_of_executed_units' "build/asan/fuzz-$target.log" | sed "s/^/fuzz_$target: /" >&2
     rm -rf "$work"
   done
 }
