@@ -305,6 +305,7 @@ std::vector<double> unshaped_bang_bang_tolerance(const ModalModel<double>& model
                   "a finite value > 0 [N m]");
   detail::require(std::isfinite(fraction) && fraction > 0, "fraction", fraction, "a finite value > 0");
   std::vector<double> tolerance;
+  tolerance.reserve(static_cast<std::size_t>(model.modes()));
   for (int i = 0; i < model.modes(); ++i)
     tolerance.push_back(fraction * unshaped_envelope(torque_limit, model.input_gains()(i), model.frequencies()(i)));
   return tolerance;
