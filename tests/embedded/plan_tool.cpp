@@ -109,7 +109,7 @@ int check_ticks(int modes, double duration, const std::string& file) {
   }
   std::printf("%zu ticks; residual %.3g of the unshaped envelope, final angle error %.3g rad, worst tick state "
               "error %.3g of the move; torque after the move %g\n",
-              count, worst_mode, std::abs(angle - move), worst_state, ticks[count][0]);
+              count, worst_mode, std::fabs(angle - move), worst_state, ticks[count][0]);
   // Float levels are rounded to 2^-24 of themselves: over N ticks the rounding leaves at most
   // N 6e-8 omega h / 4 of the envelope (4.2e-6 for the paper's third mode at 1 kHz); the states are rounded once.
   return worst_mode <= 5e-6 && std::abs(angle - move) <= 1e-6 && worst_state <= 1e-6 && ticks[count][0] == 0 ? 0 : 1;
