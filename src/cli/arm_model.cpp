@@ -62,8 +62,8 @@ ArmModel build_model(const ArmInput& input, std::optional<int> modes) {
   if (input.has("damping")) {
     const auto& zeta = input.values.at("damping").values;
     if (zeta.size() != 1 && static_cast<int>(zeta.size()) < n)
-      reject(input, "damping", "damping lists " + std::to_string(zeta.size()) + " ratios for " + std::to_string(n) +
-                                   " modes: give one for every mode, or one per mode");
+      reject(input, "damping", "damping lists " + counted(zeta.size(), "ratio") + " for " + std::to_string(n) +
+                                   " modes: give one ratio for all of them, or one for each mode");
     damping = Vector(n);
     for (int i = 0; i < n; ++i) (*damping)(i) = zeta.size() == 1 ? zeta.front() : zeta[static_cast<std::size_t>(i)];
   }
@@ -78,7 +78,7 @@ ArmModel build_model(const ArmInput& input, std::optional<int> modes) {
     const auto list = [&](const char* key) -> Vector {
       const auto& values = input.values.at(key).values;
       if (static_cast<int>(values.size()) < n)
-        reject(input, key, std::string(key) + " lists " + std::to_string(values.size()) + " values for " +
+        reject(input, key, std::string(key) + " lists " + counted(values.size(), "value") + " for " +
                                std::to_string(n) + " modes");
       Vector out(n);
       for (int i = 0; i < n; ++i) out(i) = values[static_cast<std::size_t>(i)];

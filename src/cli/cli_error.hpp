@@ -3,6 +3,7 @@
 /// command line is wrong, a failure (1) when the command line is fine but the work cannot be done.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -28,6 +29,11 @@ inline std::string one_line(const std::string& text) {
     }
   }
   return out;
+}
+
+/// "1 value", "2 values": a count with its noun, for messages.
+inline std::string counted(std::size_t count, const std::string& noun) {
+  return std::to_string(count) + " " + noun + (count == 1 ? "" : "s");
 }
 
 /// An error reported as one line on stderr (see one_line()); `exit_status()` is what the process returns.

@@ -64,7 +64,7 @@ std::string identified_text(const IdentifiedModel& id, const std::string& source
                      ", resolution " + printf_string("%g Hz", id.resolution_hz) + "\n";
   text += "J = " + with_sigma(m.total_inertia(), id.total_inertia_sigma) + " kg m^2   (+- one standard uncertainty)\n";
   const bool tip = m.has_tip_gains();
-  text += padded("mode", 6) + padded("f [Hz]", 26) + padded("zeta", 26) + padded("phi'(0) [1/(kg m^2)]", 28) +
+  text += padded("mode", 6) + padded("f [Hz]", 26) + padded("zeta", 26) + padded("phi'(0) [(kg m^2)^-1/2]", 28) +
           (tip ? "phi(l)/l" : "");
   while (text.back() == ' ') text.pop_back();
   text += "\n";

@@ -31,7 +31,7 @@ const std::vector<KeySpec>& parameter_keys() {
        "joint stiffness k [N m/rad], > 0 (default infinite: the paper's rigid joint)"},
       {"total_inertia", false, KeyKind::identified, true, "identified total inertia J [kg m^2], > 0"},
       {"frequencies_hz", true, KeyKind::identified, true, "identified modal frequencies f_i [Hz], increasing"},
-      {"input_gains", true, KeyKind::identified, true, "identified input gains phi_i'(0) [1/(kg m^2)], non-zero"},
+      {"input_gains", true, KeyKind::identified, true, "identified input gains phi_i'(0) [(kg m^2)^-1/2], non-zero"},
       {"tip_gains", true, KeyKind::identified, false, "identified tip gains phi_i(l)/l (optional)"},
       {"damping", true, KeyKind::common, false, "modal damping ratios zeta_i in [0, 1) (one for all, or one per mode)"},
   };

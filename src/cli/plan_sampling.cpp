@@ -7,6 +7,7 @@
 #include "cli_error.hpp"
 #include "flexarm/bang_coast_bang.hpp"
 #include "optimal_plan.hpp"
+#include "report.hpp"
 
 namespace flexarm::cli {
 namespace {
@@ -35,8 +36,8 @@ ArmState<double> boundary(const BoundaryFlags& flags, double angle_deg, int n, c
   const auto fill = [&](const std::optional<std::vector<double>>& values, Eigen::VectorXd& out, const char* name) {
     if (!values) return;
     if (static_cast<int>(values->size()) != n)
-      throw UsageError(std::string("--") + which + "-" + name + " lists " + std::to_string(values->size()) +
-                       " values for " + std::to_string(n) + " modes");
+      throw UsageError(std::string("--") + which + "-" + name + " lists " + counted(values->size(), "value") +
+                       " for " + std::to_string(n) + " modes");
     for (int i = 0; i < n; ++i) out(i) = (*values)[static_cast<std::size_t>(i)];
   };
   fill(flags.deflection, state.deflection, "deflection");
@@ -133,7 +134,7 @@ std::vector<double> plan_times(const PlanOptions& options, double extra_time) {
 std::vector<double> plan_times(double duration, double rate, double extra_time) {
   const double samples = std::round((duration + extra_time) * rate);
   if (!(samples <= 5e7))
-    throw UsageError("--time x --rate asks for " + std::to_string(samples) + " samples: at most 50 million");
+    throw UsageError("--time x --rate asks for " + printf_string("%.0f", samples) + " samples: at most 50 million");
   std::vector<double> times = sample_times(duration + extra_time, rate);
   if (extra_time > 0) {  // the row at T, with the end state, among the samples of the settling time
     const auto after = std::lower_bound(times.begin(), times.end(), duration - detail::boundary_slack(duration));

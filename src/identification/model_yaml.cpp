@@ -56,7 +56,7 @@ std::string to_parameter_yaml(const IdentifiedModel& identified, const std::stri
       << two_digits(identified.total_inertia_sigma) << "\n";
   out << "frequencies_hz: " << list(m.frequencies(), hz) << "  # +- " << sigma_list(identified.frequency_sigma, hz)
       << "\n";
-  out << "input_gains: " << list(m.input_gains()) << "  # 1/(kg m^2), +- " << sigma_list(identified.input_gain_sigma)
+  out << "input_gains: " << list(m.input_gains()) << "  # (kg m^2)^-1/2, +- " << sigma_list(identified.input_gain_sigma)
       << "\n";
   out << "damping: " << list(m.damping()) << "  # +- " << sigma_list(identified.damping_sigma) << "\n";
   if (m.has_tip_gains())
