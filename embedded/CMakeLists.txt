@@ -44,7 +44,7 @@ foreach(modes 3 10)
         -DELF=${CMAKE_CURRENT_BINARY_DIR}/plan_${modes}_${scalar}.elf -DPLAN=${plan}
         -P ${CMAKE_CURRENT_SOURCE_DIR}/run_plan_code.cmake)
     set_tests_properties(firmware_samples_${modes}_${scalar} firmware_plan_code_${modes}_${scalar}
-      PROPERTIES TIMEOUT 120)
+      PROPERTIES TIMEOUT 120 LABELS firmware)
   endforeach()
 endforeach()
 # The held-torque plan: read tick by tick (no time) and checked by integrating its levels on the host; and the plan
@@ -61,7 +61,8 @@ if(FLEXARM_STEPS_PLAN_HEADER)
     COMMAND ${CMAKE_COMMAND} -DQEMU=${FLEXARM_QEMU_ARM} -DNM=${FLEXARM_ARM_NM} -DSIZE=${FLEXARM_ARM_SIZE}
       -DELF=${CMAKE_CURRENT_BINARY_DIR}/plan_steps_3_float.elf -DPLAN=${plan}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_plan_code.cmake)
-  set_tests_properties(firmware_ticks_steps_3_float firmware_plan_code_steps_3_float PROPERTIES TIMEOUT 120)
+  set_tests_properties(firmware_ticks_steps_3_float firmware_plan_code_steps_3_float PROPERTIES TIMEOUT 120
+                       LABELS firmware)
 endif()
 add_custom_target(flexarm_firmware ALL DEPENDS ${firmware_images})
 add_dependencies(flexarm_firmware flexarm_generated_plan_headers)  # the headers come from tests/embedded

@@ -102,5 +102,5 @@ if(FLEXARM_BUILD_TESTS)
   endif()
   add_test(NAME python_pytest
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  set_tests_properties(python_pytest PROPERTIES ENVIRONMENT "${test_environment}" TIMEOUT 600)
+  set_tests_properties(python_pytest PROPERTIES ENVIRONMENT "${test_environment}" TIMEOUT 600 LABELS python)
 endif()

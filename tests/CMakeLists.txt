@@ -9,24 +9,13 @@ set_source_files_properties(support/catch_main.cpp PROPERTIES COMPILE_OPTIONS "$
 
 # Test files not built (names without .cpp; the `asan` preset leaves out the slowest to compile under sanitizers).
 set(FLEXARM_TEST_EXCLUDE "" CACHE STRING "Test files (names without .cpp) not to build")
+include(test_area.cmake)
 
-# One executable per test file; each file's cases are registered with ctest one by one.
-function(flexarm_add_test source)
-  get_filename_component(name ${source} NAME_WE)
-  if(name IN_LIST FLEXARM_TEST_EXCLUDE)
-    return()
-  endif()
-  add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE flexarm_test_main flexarm::flexarm flexarm_warnings Catch2::Catch2 ${ARGN})
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-  target_compile_definitions(${name} PRIVATE FLEXARM_DATA_DIR="${FLEXARM_DATA_DIR}")
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " DISCOVERY_TIMEOUT 60)
-endfunction()
-
+# The real-time contract counts every allocation of its process through malloc: an executable of its own.
+flexarm_add_test_area(NAME test_realtime SOURCES core/test_evaluator_realtime.cpp)
 file(GLOB core_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/test_*.cpp)
-foreach(source IN LISTS core_tests)
-  flexarm_add_test(${source})
-endforeach()
+list(FILTER core_tests EXCLUDE REGEX "test_evaluator_realtime\\.cpp$")
+flexarm_add_test_area(NAME test_core SOURCES ${core_tests})
 
 foreach(part simulation optimization identification cli)
   if(TARGET flexarm_${part} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
@@ -57,15 +46,18 @@ add_test(NAME modal_model_eigen_only_headers
 set_tests_properties(modal_model_eigen_only_headers PROPERTIES
   PASS_REGULAR_EXPRESSION "flexarm/modal_model\\.hpp"
   FAIL_REGULAR_EXPRESSION "boost/;beam_modes;characteristic_equation;arm_parameters")
+set_tests_properties(modal_model_eigen_only modal_model_eigen_only_headers PROPERTIES LABELS fast)
 
 # The README's C++ example is a real program: it must build against the core alone and run.
 add_executable(example_plan ${PROJECT_SOURCE_DIR}/docs/example_plan.cpp)
 target_link_libraries(example_plan PRIVATE flexarm::flexarm flexarm_warnings)
 add_test(NAME readme_example_plan COMMAND example_plan)
-set_tests_properties(readme_example_plan PROPERTIES PASS_REGULAR_EXPRESSION "peak torque 2\\.78[0-9]* N m, degree 19")
+set_tests_properties(readme_example_plan PROPERTIES PASS_REGULAR_EXPRESSION "peak torque 2\\.78[0-9]* N m, degree 19"
+                                                     LABELS fast)
 
 # The docs stay honest: links and named paths in README.md and docs/*.md exist, the README stays a front page
 # (<= 300 lines) and shows docs/example_plan.cpp verbatim.
 add_test(NAME docs_links_and_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_links_and_paths PROPERTIES LABELS fast)
 
 add_subdirectory(embedded)

@@ -18,7 +18,7 @@ using cli_test::write;
 
 #ifdef FLEXARM_OPTIMIZATION_HAS_COMPARE
 TEST_CASE("the optimal profiles (docs/optimal_profiles.md): flags out of place or range (exit 2), limits no move "
-          "meets (exit 1)") {
+          "meets (exit 1)", "[slow]") {
   const std::string folder = cli_test::scratch_folder("optimal");
   const std::vector<BadCase> cases = {
       {{"plan", "--family", "steps"}, 2, {"--family applies only to --profile min-peak or min-time"}},
@@ -73,7 +73,7 @@ TEST_CASE("the optimal profiles (docs/optimal_profiles.md): flags out of place o
 }
 #endif
 
-TEST_CASE("excite and identify: bad flags (exit 2), bad data and fits that fail (exit 1), no partial output") {
+TEST_CASE("excite and identify: bad flags (exit 2), bad data and fits that fail (exit 1), no partial output", "[slow]") {
   const std::string folder = cli_test::scratch_folder("identify");
   const std::string data = cli_test::scratch_folder("identify-data");
   // A short experiment on the simulated 10-mode arm: 10 s at 1 kHz, 4 periods of 2.5 s, 1-80 Hz.

@@ -17,7 +17,7 @@ using cli_test::BadCase;
 using cli_test::check_bad;
 using cli_test::write;
 
-TEST_CASE("usage errors: unknown flag or subcommand, wrong type on a flag, bad option values (exit 2)") {
+TEST_CASE("usage errors: unknown flag or subcommand, wrong type on a flag, bad option values (exit 2)", "[slow]") {
   const std::string folder = cli_test::scratch_folder("usage");
   const std::vector<BadCase> cases = {
       {{"plan", "--lenght", "0.7"}, 2, {"unknown option '--lenght'", "did you mean '--length'"}},
@@ -228,7 +228,7 @@ TEST_CASE("a failure after the work leaves an existing output untouched: gnuplot
   CHECK(std::system(("test $(ls -A " + cli_test::shell_quoted(folder) + " | wc -l) -eq 2").c_str()) == 0);
 }
 
-TEST_CASE("the rest of docs/errors.md's bad-input table: state-to-state, simulate and numerical limits") {
+TEST_CASE("the rest of docs/errors.md's bad-input table: state-to-state, simulate and numerical limits", "[slow]") {
   const std::string folder = cli_test::scratch_folder("table");
   const std::vector<BadCase> usage = {
       {{"plan", "--to", "nan"}, 2, {"--to must be a finite angle"}},

@@ -134,7 +134,7 @@ TEST_CASE("the XML checker accepts good XML and rejects bad") {
   CHECK_FALSE(has_plotted_path("<path d='M1,2'/>", 4));
 }
 
-TEST_CASE("figures writes the ten figures: CSV data and well-formed SVG plots with a plotted path") {
+TEST_CASE("figures writes the ten figures: CSV data and well-formed SVG plots with a plotted path", "[slow]") {
   const std::string folder = cli_test::scratch_folder("figures") + "/new/";
   // A folder that does not exist yet (one level) is created.
   const auto result = cli_test::run({"figures", "--out", folder});

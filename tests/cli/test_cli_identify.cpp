@@ -59,7 +59,7 @@ TEST_CASE("flexarm excite writes the held multisine and reports it") {
   CHECK(columns[1][123] == columns[1][4123]);
 }
 
-TEST_CASE("excite -> experiment -> identify -> plan: the plan's modes are the true arm's") {
+TEST_CASE("excite -> experiment -> identify -> plan: the plan's modes are the true arm's", "[slow]") {
   const std::string yaml = folder() + "/arm.yaml", svg = folder() + "/fit.svg";
   const auto identified = run({"identify", "--data", experiment(), "-o", yaml, "--plot", svg});
   INFO(identified.err);

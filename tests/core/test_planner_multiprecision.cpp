@@ -86,7 +86,7 @@ TEST_CASE("the planner compiles and runs for long double and cpp_bin_float_50", 
 }
 
 TEST_CASE("a transfer from a vibrating state to rest matches its 50-digit plan to 1e-9 of the peak torque",
-          "[planner][precision][state_to_state]") {
+          "[planner][precision][state_to_state][slow]") {
   // The free-response profile (state_to_state_profile.hpp) in double and in 50 digits, at a short and a long T
   // (1 and 4 table pieces for n_e = 3; 2 for n_e = 6). Bound: the rest-to-rest plans' 1e-9 above.
   for (const auto& [n, T] : {std::pair{3, 0.1}, std::pair{3, 10.0}, std::pair{6, 1.0}}) {

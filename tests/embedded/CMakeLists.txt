@@ -53,7 +53,7 @@ else()
 endif()
 add_custom_target(flexarm_generated_plan_headers DEPENDS ${generated_headers})
 
-flexarm_add_test(${CMAKE_CURRENT_SOURCE_DIR}/test_table_header.cpp)
+flexarm_add_test_area(NAME test_table_header SOURCES test_table_header.cpp)
 target_include_directories(test_table_header PRIVATE ${FLEXARM_GENERATED_DIR})
 add_dependencies(test_table_header flexarm_generated_plan_headers)
 
@@ -65,7 +65,7 @@ target_compile_features(embedded_example PRIVATE cxx_std_17)  # clang defaults t
 target_compile_options(embedded_example PRIVATE -fno-exceptions -fno-rtti -Wdouble-promotion)
 add_dependencies(embedded_example flexarm_generated_plan_headers)
 add_test(NAME docs_embedded_example COMMAND embedded_example)
-set_tests_properties(docs_embedded_example PROPERTIES
+set_tests_properties(docs_embedded_example PROPERTIES LABELS fast
   PASS_REGULAR_EXPRESSION "peak torque 2\\.78[0-9]* N m \\(table: 2\\.78[0-9]*\\), final angle 1\\.5707[0-9]* rad")
 
 # The same loop for a held-torque plan, read by tick index.
@@ -77,6 +77,6 @@ if(FLEXARM_STEPS_PLAN_HEADER)
   target_compile_options(embedded_ticks_example PRIVATE -fno-exceptions -fno-rtti -Wdouble-promotion)
   add_dependencies(embedded_ticks_example flexarm_generated_plan_headers)
   add_test(NAME docs_embedded_ticks_example COMMAND embedded_ticks_example)
-  set_tests_properties(docs_embedded_ticks_example PROPERTIES
+  set_tests_properties(docs_embedded_ticks_example PROPERTIES LABELS fast
     PASS_REGULAR_EXPRESSION "2000 ticks, peak torque 0\\.629[0-9]* N m \\(table: 0\\.629[0-9]*\\), final angle 1\\.5707[0-9]* rad, torque after the move 0\n")
 endif()

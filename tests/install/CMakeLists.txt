@@ -6,4 +6,4 @@ add_test(NAME install_downstream_project
     -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_downstream.cmake)
-set_tests_properties(install_downstream_project PROPERTIES TIMEOUT 300)
+set_tests_properties(install_downstream_project PROPERTIES TIMEOUT 300 LABELS slow)

@@ -27,7 +27,7 @@ const MethodResult& find(const Comparison& comparison, ComparedMethod method) {
 }  // namespace
 
 TEST_CASE("compare at tau_max = 1 N m: every method within the limit, minimum time faster than ZVD",
-          "[optimization][compare]") {
+          "[optimization][compare][slow]") {
   CompareOptions options;
   options.torque_limit = 1.0;
   const Comparison comparison = compare_methods(paper_model(), kMove, options);
@@ -90,7 +90,7 @@ TEST_CASE("compare for a given T = 2 s: peaks, and the fixed-T errors", "[optimi
 }
 
 TEST_CASE("equal robustness: the robust minimum-time move against ZVD and EI at their own band",
-          "[optimization][compare][robust]") {
+          "[optimization][compare][robust][slow]") {
   const ShaperType shaper = GENERATE(ShaperType::zvd, ShaperType::ei);
   const MatchedRobustness matched = matched_robustness(paper_model(), kMove, 1.0, shaper);
   WARN(shaper_name(shaper) << ": band +-" << 100 * matched.band << " % at " << 100 * matched.tolerance

@@ -63,7 +63,7 @@ TEST_CASE("steps family, minimum peak: the dense piecewise-constant LP's optimum
   CHECK(best.residuals[3].error == 0.05);
 }
 
-TEST_CASE("the dense LP solves where CLP's dual simplex alone called it infeasible", "[optimization][steps]") {
+TEST_CASE("the dense LP solves where CLP's dual simplex alone called it infeasible", "[optimization][steps][slow]") {
   // 1605, 1608 and 1614 steps of 1 ms: the dense LP is always feasible, yet the dual simplex alone ended "primal
   // infeasible" on these (CLP 1.17). Both formulations must give the same optimum, to the LPs' 1e-10 tolerances
   // (measured 1.4e-11; allowed 1e-9).
@@ -98,7 +98,7 @@ TEST_CASE("steps family, minimum time under 1 N m: one control period shorter is
   CHECK(result.best.reference_torque == 1.0);
 }
 
-TEST_CASE("steps family, robust: every mode within V over the whole band", "[optimization][steps][robust]") {
+TEST_CASE("steps family, robust: every mode within V over the whole band", "[optimization][steps][robust][slow]") {
   RobustnessBand band;
   band.band = 0.15;
   band.fraction = 0.05;

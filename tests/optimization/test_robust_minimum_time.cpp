@@ -63,7 +63,7 @@ struct SampledTorque {
 }  // namespace
 
 TEST_CASE("robust minimum time: residual below 5 % of the unshaped bang-bang's over +-15 % in every mode",
-          "[optimization][robust]") {
+          "[optimization][robust][slow]") {
   const double limit = 1.0;
   RobustnessBand band;
   band.band = 0.15;

@@ -1,14 +1,12 @@
-# The two-link arm's tests, one executable (model, simulator, planner and, with the tool, its commands), linked with
+# The two-link arm's tests (model, simulator, planner and, with the tool, its commands), linked with
 # flexarm::simulation.
-add_executable(test_two_link test_two_link_model.cpp test_two_link_plan.cpp)
-target_link_libraries(test_two_link PRIVATE flexarm_test_main flexarm::flexarm flexarm::simulation flexarm_warnings
-                                            Catch2::Catch2)
+set(two_link_tests test_two_link_model.cpp test_two_link_plan.cpp)
 if(TARGET flexarm_cli)
-  # The commands' end-to-end tests run the built binary, as tests/cli's do.
-  target_sources(test_two_link PRIVATE test_two_link_cli.cpp)
+  list(APPEND two_link_tests test_two_link_cli.cpp)  # end to end, on the built binary as tests/cli's are
+endif()
+flexarm_add_test_area(NAME test_two_link SOURCES ${two_link_tests} LIBRARIES flexarm::simulation)
+target_sources(test_two_link PRIVATE two_link_long_double.cpp)
+if(TARGET flexarm_cli)
   target_compile_definitions(test_two_link PRIVATE FLEXARM_CLI_BINARY="$<TARGET_FILE:flexarm_cli>")
   add_dependencies(test_two_link flexarm_cli)
 endif()
-target_include_directories(test_two_link PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-target_compile_definitions(test_two_link PRIVATE FLEXARM_DATA_DIR="${FLEXARM_DATA_DIR}")
-catch_discover_tests(test_two_link TEST_PREFIX "test_two_link: " DISCOVERY_TIMEOUT 60)

@@ -180,10 +180,6 @@ TEST_CASE("two-link eq. (15) law: gains must be finite and > 0") {
                     "kp[2] = -2 is invalid: allowed a finite value > 0");
 }
 
-// Every member compiles for long double too (the core's scalar types).
-template class flexarm::two_link::TwoLinkModel<long double>;
-template class flexarm::two_link::TwoLinkPlan<long double>;
-
 TEST_CASE("two-link plan in long double: the same move, its end state at rest to long double's precision") {
   const auto model = TwoLinkModel<long double>::from_arm(laboratory_two_link_arm<long double>(), 2);
   TwoLinkMove<long double> move;
