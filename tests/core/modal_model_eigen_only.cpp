@@ -56,6 +56,5 @@ int main() {
   flexarm::set_clamped_and_tip_angles(model, sample);
   expect(sample.clamped_angle == 0.375 && sample.clamped_angle_rate == -0.1875, "theta_c and theta_c' of a sample");
   expect(sample.tip_angle == 8.90625 && sample.tip_angle_rate == -1, "y_t and y_t' of a sample");
-  if (failures == 0) std::printf("modal_model.hpp with Eigen alone: validation works, eqs. (4) and (5) exact\n");
   return failures == 0 ? 0 : 1;
 }

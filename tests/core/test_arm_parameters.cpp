@@ -164,6 +164,7 @@ TEST_CASE("ModalModel::from_arm gives the paper's model for double and long doub
   const auto model = Model::from_arm(flexarm::paper_arm<double>(), 3);
   const auto in_long = flexarm::ModalModel<long double>::from_arm(flexarm::paper_arm<long double>(), 3);
   REQUIRE(model.has_tip_gains());
+  // J from the modes' data and from the arm: sums of 5 terms, a few ulps
   CHECK_THAT(model.total_inertia(), WithinRel(flexarm::paper_arm<double>().total_inertia(), 1e-15));
   const double printed[] = {4.0524, 12.3440, 22.8727};  // Sect. IV, Hz
   for (int i = 0; i < 3; ++i) {

@@ -48,10 +48,12 @@ TEST_CASE("the normalised profile: Y(0) = 0, Y(1) = 1, C^(r+2) across breakpoint
   REQUIRE(points.size() == static_cast<std::size_t>(profile.pieces()) + 1);
   Eigen::VectorXd left(r + 5), right(r + 5);
   profile.derivatives(0, 0.0, left);
-  CHECK(left(0) == Approx(0).margin(1e-15));
+  CHECK(left(0) == Approx(0).margin(1e-15));  // Y(0) = 0 from polynomial pieces in closed form: a few ulps of Y = O(1)
+  // derivatives k <= r + 2 vanish at 0; each is a sum scaled by w^-k, so rounding grows with k
   for (int k = 1; k <= r + 2; ++k) CHECK(left(k) == Approx(0).margin(1e-12));
   profile.derivatives(profile.pieces() - 1, 1.0, right);
-  CHECK(right(0) == Approx(1).epsilon(1e-14));
+  CHECK(right(0) == Approx(1).epsilon(1e-14));  // Y(1) = 1: a few ulps
+  // the same at 1, after summing all pieces: rounding of Y^(k) ~ a w^-k, times the pieces' ~1e4 ulps
   for (int k = 1; k <= r + 2; ++k) CHECK(right(k) == Approx(0).margin(1e-9 * std::pow(transition, -k)));
   // Every derivative up to r + 2 agrees across each inner breakpoint (relative to its scale a / w^(k-2)).
   for (int piece = 1; piece < profile.pieces(); ++piece) {
@@ -59,6 +61,7 @@ TEST_CASE("the normalised profile: Y(0) = 0, Y(1) = 1, C^(r+2) across breakpoint
     profile.derivatives(piece, points[piece], right);
     for (int k = 0; k <= r + 2; ++k) {
       const double scale = profile.acceleration() * std::pow(transition, -std::max(0, k - 2));
+      // the pieces are fitted apart: their derivatives agree to the fits' rounding, ~1e5 ulps of each scale
       CHECK(std::abs(left(k) - right(k)) <= 1e-11 * scale);
     }
     CHECK(std::abs(left(r + 3) - right(r + 3)) > 0);  // and no more: the next derivative jumps
@@ -74,8 +77,9 @@ TEST_CASE("the normalised profile: Y(0) = 0, Y(1) = 1, C^(r+2) across breakpoint
       const int other = profile.pieces() - 1 - piece;
       profile.derivatives(other, 1 - x, mirror);
       CHECK(mirror(2) == Approx(-left(2)).margin(1e-12));  // odd about 1/2
-      CHECK(mirror(0) == Approx(1 - left(0)).margin(1e-13));
+      CHECK(mirror(0) == Approx(1 - left(0)).margin(1e-13));  // the mirror's sum: a few hundred ulps of Y = O(1)
     }
+  // the 50-point sampling reaches the exact peak of each piece's flat top: rounding only
   CHECK(peak == Approx(profile.acceleration()).epsilon(1e-12));
   CHECK(profile.acceleration() > 4);
   CHECK(profile.acceleration() < 4 / ((1 - 2 * transition - coast) * (1 - coast)) * 1.5);
@@ -91,7 +95,7 @@ TEST_CASE("the paper's example: >= 70 % lower peak than the 19th degree, as exac
   REQUIRE(bcb.degree() == 17);  // r = 2 n_e + 1 = 7
   const double reduction = 1 - bcb.peak_torque() / polynomial.peak_torque();
   const double floor = 4 * model.total_inertia() * kFinal / 4;
-  WARN("peak: polynomial " << polynomial.peak_torque() << " N m, bang-coast-bang " << bcb.peak_torque()
+  INFO("peak: polynomial " << polynomial.peak_torque() << " N m, bang-coast-bang " << bcb.peak_torque()
                            << " N m (" << 100 * reduction << " % lower; " << bcb.peak_torque() / floor
                            << " x the rigid floor)");
   CHECK(reduction >= 0.70);
@@ -104,14 +108,16 @@ TEST_CASE("the paper's example: >= 70 % lower peak than the 19th degree, as exac
   CHECK(bcb.torque(2.0) == Approx(0).margin(1e-12));
   const double own = residual(bcb, model), own_polynomial = residual(polynomial, model);
   const double ten = residual(bcb, paper_model(10)), ten_polynomial = residual(polynomial, paper_model(10));
-  WARN("residual amplitude after T, 3-mode plant: bang-coast-bang " << own << ", polynomial " << own_polynomial
+  INFO("residual amplitude after T, 3-mode plant: bang-coast-bang " << own << ", polynomial " << own_polynomial
                                                                       << "; 10-mode plant: " << ten << ", "
                                                                       << ten_polynomial);
-  CHECK(own < 1e-12);
+  CHECK(own < 1e-12);  // rad: rounding of a plan exact for its own modes, ~1e4 ulps of the 1.57 rad move
+  CHECK(own_polynomial < 1e-12);
   // The neglected modes 4..10 are another matter: the transitions last 0.2 s, a few periods of mode 4, where the
   // polynomial's torque is far smoother (measured 4.5e-6 against 3.5e-12; wider, smoother transitions trade
   // peak for it: transition 0.15, smoothness 14 leaves 3.7e-11 at 68.7 % lower peak).
   CHECK(ten < 1e-5);
+  CHECK(ten_polynomial < 1e-10);  // measured 3.5e-12: the smooth torque barely excites modes 4..10
 }
 
 TEST_CASE("the torque is continuous with its rate across the breakpoints; a coast lowers the peak speed",
@@ -124,13 +130,17 @@ TEST_CASE("the torque is continuous with its rate across the breakpoints; a coas
   auto before = plan.make_sample(), after = plan.make_sample();
   for (std::size_t k = 1; k + 1 < plan.breakpoints().size(); ++k) {
     const double t = plan.breakpoints()[k];
+    // just before the breakpoint: 1e-12 of t, far inside the torque's smooth variation
     plan.evaluate(t * (1 - 1e-12), before);
     plan.evaluate(t, after);
+    // across a breakpoint the torque is continuous (C^(r+2)): the 1e-12 step of t changes it by ~1e-12 tau' t, and the
+    // rate by ~1e-12 tau'' t, far below these bounds
     CHECK(before.torque == Approx(after.torque).margin(1e-8 * plan.peak_torque()));
     CHECK(before.torque_rate == Approx(after.torque_rate).margin(1e-6 * plan.peak_torque()));
   }
+  // the move's end from the pieces' sums: ~400 ulps of 1 rad
   CHECK(plan.final_state().angle == Approx(-1.0).epsilon(1e-13));
-  CHECK(plan.final_state().deflection.cwiseAbs().maxCoeff() < 1e-13);
+  CHECK(plan.final_state().deflection.cwiseAbs().maxCoeff() < 1e-13);  // rounding of the tables' end columns
   if (options.coast > 0) {
     const auto no_coast = flexarm::plan_bang_coast_bang(model, move);
     plan.evaluate(0.75, before);
@@ -147,7 +157,7 @@ TEST_CASE("robust bang-coast-bang plans, and validation by field", "[bang-coast-
   robust.robust_order = 2;
   const auto plan = flexarm::plan_bang_coast_bang(model, move, robust);
   CHECK(plan.degree() == 2 * 13 + 3);
-  CHECK(residual(plan, model) < 1e-12);
+  CHECK(residual(plan, model) < 1e-12);  // rad: exact rest-to-rest but for rounding, as the non-robust plan
   CHECK(residual(plan, model, 0.01) < residual(flexarm::plan_bang_coast_bang(model, move), model, 0.01));
 
   using Catch::Matchers::Contains;

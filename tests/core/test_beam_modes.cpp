@@ -64,7 +64,7 @@ Rule gauss_legendre(int n) {
       derivative = n * (x * p1 - p0) / (x * x - 1);
       const double dx = p1 / derivative;
       x -= dx;
-      if (std::abs(dx) < 1e-16) break;
+      if (std::abs(dx) < 1e-16) break;  // Newton's step on the Gauss-Legendre nodes in [-1, 1]: below an ulp of 1
     }
     rule.nodes.push_back(x);
     rule.weights.push_back(2 / ((1 - x * x) * derivative * derivative));
@@ -100,8 +100,9 @@ TEST_CASE("the paper's arm has the paper's first three frequencies", "[beam_mode
   const double printed[] = {4.0524, 12.3440, 22.8727};
   for (int i = 0; i < 3; ++i) {
     CAPTURE(i);
-    CHECK_THAT(modes[i].frequency / (2 * pi), WithinAbs(printed[i], 5e-5));
+    CHECK_THAT(modes[i].frequency / (2 * pi), WithinAbs(printed[i], 5e-5));  // half a unit of the printed 4th decimal
   }
+  // J from the modes' data and from the arm: sums of 5 terms, a few ulps
   CHECK_THAT(modes.total_inertia(), WithinRel(flexarm::paper_arm<double>().total_inertia(), 1e-15));
 }
 
@@ -189,7 +190,7 @@ TEST_CASE("40 modes are orthonormal, orthogonal to rigid rotation, and satisfy t
                    WithinAbs(0.0, 1e-10));
         CHECK_THAT((ei * mi.shape(l, 3) + omega2 * mp * mi.shape(l)) /
                        (ei * beta * beta * beta * size * (1 + tip_mass_weight)),
-                   WithinAbs(0.0, 1e-10));
+                   WithinAbs(0.0, 1e-10));  // (as the two conditions above)
         // omega = beta^2 sqrt(EI/rho) (Sect. II).
         CHECK_THAT(mi.frequency, WithinRel(beta * beta * std::sqrt(ei / rho), 1e-14));
         // The end values agree with the shape (they come from the boundary conditions when an end is heavy).
@@ -276,7 +277,7 @@ TEST_CASE("deflection sums the modes", "[beam_modes]") {
   const Eigen::Vector3d delta(0.01, -0.002, 0.0005);
   const double x = 0.5;
   const double expected = modes[0].shape(x) * delta(0) + modes[1].shape(x) * delta(1) + modes[2].shape(x) * delta(2);
-  CHECK_THAT(modes.deflection(x, delta), WithinRel(expected, 1e-15));
+  CHECK_THAT(modes.deflection(x, delta), WithinRel(expected, 1e-15));  // a sum of three products: a few ulps
   CHECK_THROWS_AS(modes.deflection(x, Eigen::Vector2d(0.0, 0.0)), flexarm::InvalidInput);
 }
 

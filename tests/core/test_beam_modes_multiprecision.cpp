@@ -95,5 +95,6 @@ TEST_CASE("ModalModel::from_arm works for double, long double and cpp_bin_float_
     CHECK_THAT(static_cast<double>(in_wide.input_gains()(i)), WithinRel(in_double.input_gains()(i), 1e-12));
     CHECK(fixed.frequencies()(i) == in_wide.frequencies()(i));
   }
+  // a sum of 5 terms rounded once per type, a few ulps
   CHECK_THAT(static_cast<double>(in_wide.total_inertia()), WithinRel(in_double.total_inertia(), 1e-15));
 }

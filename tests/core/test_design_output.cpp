@@ -55,10 +55,12 @@ TEST_CASE("the design output has no zeros: y(s)/tau(s) = K / (s^2 prod(s^2 + ome
       lhs += design.deflection_weights(i) * model.input_gains()(i) / (s * s + omega * omega);
       rhs /= s * s + omega * omega;
     }
+    // eq. (9) as complex sums of 5 partial fractions against the product: their cancellation leaves ~1e-12 of |rhs|
     CHECK(std::abs(lhs - rhs) < 1e-11 * std::abs(rhs));
   }
   double product = 1;
   for (int i = 0; i < model.modes(); ++i) product *= model.frequencies()(i) * model.frequencies()(i);
+  // a product of 10 squares over J: a few ulps
   CHECK(design.gain == Approx(product / model.total_inertia()).epsilon(1e-14));
   // The torque enters y'' with weight 1/J + sum c_i phi_i'(0) = 0, the first row of eq. (7).
   CHECK(std::abs(1 / model.total_inertia() + design.deflection_weights.dot(model.input_gains())) < 1e-13);
@@ -71,6 +73,7 @@ TEST_CASE("the remark's recursion c_i^(k+1) = c_i^(k) omega_(k+1)^2 / (omega_(k+
     const auto& omega = paper_model(k + 1).frequencies();
     for (int i = 0; i < k; ++i)
       CHECK(flexarm::next_output_coefficient(fewer.deflection_weights(i), omega(i), omega(k)) ==
+            // one added mode by the recurrence against eq. (8) in full: well-conditioned ratios, 1e-13 as above
             Approx(more.deflection_weights(i)).epsilon(1e-13));
   }
   // The low coefficients converge as modes are added (the remark's observation): each added mode k changes c_1 by
@@ -82,13 +85,14 @@ TEST_CASE("the remark's recursion c_i^(k+1) = c_i^(k) omega_(k+1)^2 / (omega_(k+
     CHECK(change < previous_change);
     previous_change = change;
   }
-  CHECK(previous_change < 1e-2);
+  CHECK(previous_change < 1e-2);  // the first weight settles as modes are added: below 1 % from 7 to 8 modes
 }
 
 TEST_CASE("damped design output (eq. (14)): closed form against the transfer function and the plan", "[design_output]") {
   const Eigen::Vector3d damping(0.02, 0.05, 0.1);
   const auto model = paper_model(3).with_damping(damping);
   const auto design = flexarm::design_output(model);
+  // a closed-form sum of three ratios: a few ulps
   CHECK(design.angle_rate_weight == Approx(-2 * (damping.array() / model.frequencies().array()).sum()).epsilon(1e-14));
   using Complex = std::complex<double>;
   for (const Complex s : {Complex(0.3, 1.0), Complex(-2.0, 40.0), Complex(10.0, -3.0)}) {
@@ -99,6 +103,7 @@ TEST_CASE("damped design output (eq. (14)): closed form against the transfer fun
       lhs += (design.deflection_weights(i) + design.deflection_rate_weights(i) * s) * model.input_gains()(i) / q;
       rhs /= q;
     }
+    // eq. (14)'s partial fractions against the damped product, as for eq. (9) above
     CHECK(std::abs(lhs - rhs) < 1e-11 * std::abs(rhs));
   }
   // Along the damped plan (operator form with damped factors) the output (14) reproduces y_d.
@@ -117,6 +122,8 @@ TEST_CASE("damped design output (eq. (14)): closed form against the transfer fun
                                                    model.input_gains()(i) * sample.torque));
     }
   }
+  // rad, y_d = O(1): the plan's tables to ~1e3 ulps; the mode equations from three rows fitted apart, as in
+  // test_planner's 1e-9 relative
   CHECK(worst_output < 1e-12);
   CHECK(worst_modes < 1e-9 * plan.peak_torque() * model.input_gains().maxCoeff());
 }

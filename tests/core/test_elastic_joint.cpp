@@ -172,6 +172,8 @@ TEST_CASE("a stiff joint (k -> infinity) is the rigid joint with J0 + I_R", "[el
       const BeamModes<double> elastic(arm_of<double>(stiff), count), reference(arm_of<double>(rigid), count);
       for (int i = 0; i < count; ++i) {
         CAPTURE(i);
+        // k = 1e18 differs from a rigid joint by ~omega^2 I_R / k relative, far below 1e-10; the roots converge to
+        // ~1e-13
         CHECK_THAT(elastic[i].frequency, WithinRel(reference[i].frequency, 1e-10));
         // The rotor turns with the hub: psi_R = phi'(0) of the rigid joint's mode.
         CHECK_THAT(elastic[i].rotor_angle(), WithinRel(reference[i].base_slope(), 1e-10));
@@ -304,6 +306,7 @@ TEST_CASE("the modal model's input gains are the rotor's angles, its hub gains p
     motor += modes[i].rotor_angle() * delta(i);
     hub += modes[i].base_slope() * delta(i);
   }
+  // sums of three products, the same terms in another order: a few ulps
   CHECK_THAT(flexarm::motor_angle(model, 0.5, delta), WithinRel(motor, 1e-14));
   CHECK_THAT(flexarm::clamped_angle(model, 0.5, delta), WithinRel(hub, 1e-14));
   // Truncation and new damping keep the hub gains; the rigid joint has none apart from its input gains.

@@ -32,14 +32,16 @@ TEST_CASE("ZV, ZVD and EI: zero (or V) vibration at the design frequency, insens
   const auto zvd = flexarm::make_shaper(ShaperType::zvd, omega, zeta);
   const auto ei = flexarm::make_shaper(ShaperType::ei, omega, zeta);
   const double period = 2 * M_PI / (omega * std::sqrt(1 - zeta * zeta));
+  // closed forms of the shapers' impulse times and amplitudes: a few ulps
   CHECK(zv.duration() == Approx(period / 2).epsilon(1e-14));
   CHECK(zvd.duration() == Approx(period).epsilon(1e-14));
   CHECK(ei.duration() == Approx(period).epsilon(1e-14));
   for (const auto* shaper : {&zv, &zvd, &ei}) {
     double sum = 0;
     for (const auto& impulse : shaper->impulses()) sum += impulse.amplitude;
-    CHECK(sum == Approx(1).epsilon(1e-15));
+    CHECK(sum == Approx(1).epsilon(1e-15));  // amplitudes in closed form summing to 1: a few ulps
   }
+  // the residual of the mode a shaper is designed for vanishes but for rounding of its few impulses
   CHECK(zv.residual_ratio(omega, zeta) < 1e-15);
   CHECK(zvd.residual_ratio(omega, zeta) < 1e-15);
   // ZVD: the derivative vanishes too, so the residual grows as eps^2; ZV as eps.
@@ -63,6 +65,7 @@ TEST_CASE("ZV, ZVD and EI: zero (or V) vibration at the design frequency, insens
         r += 1e-4;
       return r;
     };
+    // the scan's 1e-4 step in r, doubled
     CHECK(band(zvd) == Approx(1 - 2 * std::acos(std::sqrt(0.05)) / M_PI).margin(2e-4));
     CHECK(band(ei) > 0.19);
     CHECK(band(ei) < 0.22);
@@ -75,7 +78,7 @@ TEST_CASE("shapers convolved over the modes: every mode cancelled, durations add
   const auto shaper = flexarm::shaper_for_modes(model, type);
   double duration = 0;
   for (int i = 0; i < 3; ++i) duration += flexarm::make_shaper(type, model.frequencies()(i)).duration();
-  CHECK(shaper.duration() == Approx(duration).epsilon(1e-14));
+  CHECK(shaper.duration() == Approx(duration).epsilon(1e-14));  // sums of three durations: a few ulps
   CHECK(shaper.impulses().size() == (type == ShaperType::zv ? 8u : 27u));
   for (int i = 0; i < 3; ++i)
     CHECK(shaper.residual_ratio(model.frequencies()(i)) <= (type == ShaperType::ei ? 0.05 + 1e-12 : 1e-14));
@@ -85,10 +88,11 @@ TEST_CASE("the shaped rigid bang-bang: peak tau_max, rigidly rest-to-rest, resid
   const auto model = ModalModel<double>::from_arm(flexarm::paper_arm<double>(), 3);
   const double J = model.total_inertia(), travel = M_PI / 2, limit = GENERATE(1.0, 3.0);
   const auto bang = flexarm::rigid_bang_bang(J, travel, limit);
-  CHECK(bang.duration() == Approx(2 * std::sqrt(J * travel / limit)).epsilon(1e-15));
+  CHECK(bang.duration() == Approx(2 * std::sqrt(J * travel / limit)).epsilon(1e-15));  // a closed form: an ulp or two
   const auto type = GENERATE(ShaperType::zv, ShaperType::zvd, ShaperType::ei);
   const auto shaper = flexarm::shaper_for_modes(model, type);
   const auto shaped = flexarm::shaped_bang_bang(model, travel, limit, type);
+  // sums of durations, the peak by construction: a few ulps
   CHECK(shaped.duration() == Approx(bang.duration() + shaper.duration()).epsilon(1e-14));
   CHECK(shaped.peak() <= limit * (1 + 1e-14));
   // Rigid body: zero net impulse, and the travel int (T - s) tau(s) ds / J.
@@ -99,12 +103,15 @@ TEST_CASE("the shaped rigid bang-bang: peak tau_max, rigidly rest-to-rest, resid
     impulse += shaped.levels()[k] * (b - a);
     moment += shaped.levels()[k] * ((T - a) * (T - a) - (T - b) * (T - b)) / 2;
   }
+  // the impulse and the moment summed over the ~100 levels of the convolved steps: rounding of the sum, 1e-12 of the
+  // move
   CHECK(impulse == Approx(0).margin(1e-12));
   CHECK(moment / J == Approx(travel).epsilon(1e-12));
   for (double error : {0.0, 0.1, -0.2}) {
     for (int i = 0; i < 3; ++i) {
       const double omega = model.frequencies()(i) * (1 + error);
       CHECK(std::abs(spectrum(shaped, omega)) ==
+            // |spectrum| <= the total impulse ~ 1: the convolution theorem, rounded over ~100 levels
             Approx(std::abs(spectrum(bang, omega)) * shaper.residual_ratio(omega)).margin(1e-12));
     }
   }

@@ -49,6 +49,7 @@ TEST_CASE("eq. (8) with two nearly equal frequencies: accurate above 1.1e-8 apar
     const auto reference = flexarm::design_output(close_pair<long double>(1e-6, zeta));
     for (int i = 0; i < 3; ++i) {
       const long double c = reference.deflection_weights(i);
+      // kappa eps ~ 1e-10, with 10x room
       CHECK(std::abs(static_cast<long double>(coarse.deflection_weights(i)) - c) <= 1e-9L * std::abs(c));
     }
     // 1e-9 apart (kappa eps ~ 1e-7): refused, naming both frequencies.
@@ -121,6 +122,7 @@ TEST_CASE("state-to-state: NumericalLimit outside the window of T where the end 
     const auto end = flexarm::testing::mode_response<double>(
         [&](double t) { return plan.torque(t); }, model.frequencies()(i), 0.0, model.input_gains()(i), T,
         initial.deflection(i), initial.deflection_rate(i), 800);
+    // in joint-angle units, the end check's own bound: 1e-6 of the 1.1 rad transfer
     CHECK(std::abs(model.input_gains()(i) * end.deflection) <= 1e-6 * 1.1);
     CHECK(std::abs(model.input_gains()(i) * end.deflection_rate) * T <= 1e-6 * 1.1);
   }
@@ -168,6 +170,7 @@ TEST_CASE("at the validation limits (n_e = 63 at degree 255, m = 3 with n_e = 21
     const auto model = ModalModel<double>::from_arm(flexarm::paper_arm<double>(), modes);
     const auto plan = flexarm::plan_rest_to_rest(model, flexarm::RestToRest<double>{0, 1.5707963267948966, 2}, {255, robust});
     const double peak = sampled_peak(plan, [](const flexarm::PlanSample<double>& s) { return s.deflection(0); });
+    // rounding of degree-255 sums, ~1e3 ulps of delta's peak, with 10x room
     CHECK(std::abs(plan.final_state().deflection(0)) <= 1e-12 * peak);
     CHECK(std::isfinite(plan.peak_torque()));
   }

@@ -239,6 +239,7 @@ TEST_CASE("outside [0, T] a table holds the boundary state as the Plan does", "[
     }
     const auto reference = plan.control_reference(t);
     const auto table_reference = table.control_reference(t);
+    // the control reference by the table's and the plan's own sums: the same 1e-14 of the scale as above (N m, rad)
     CHECK(table_reference.torque == Approx(reference.torque).epsilon(0).margin(1e-13));
     CHECK(table_reference.clamped_angle == Approx(reference.clamped_angle).epsilon(0).margin(1e-14));
     CHECK(table_reference.clamped_angle_rate == Approx(reference.clamped_angle_rate).epsilon(0).margin(1e-13));

@@ -3,7 +3,6 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <cstdio>
 #include <flexarm/flexarm.hpp>
 #include <flexarm/planner.hpp>
 
@@ -45,8 +44,8 @@ TEST_CASE("the paper's plan satisfies eqs. (2), (3) and (6) along the move", "[p
                             std::abs(sample.angle + plan.output_coefficients().dot(sample.deflection) - sample.output));
   }
   // Tolerances: 1e-9 relative (docs/accuracy.md); the Chebyshev tables are exact to a few ulps of the peak.
-  std::printf("paper plan: |J theta'' - tau|/peak %.2e, mode equations %.2e, |theta + c.delta - y_d| %.2e rad\n",
-              worst_rigid / peak, worst_modes, worst_output);
+  INFO("paper plan: |J theta'' - tau|/peak " << worst_rigid / peak << ", mode equations " << worst_modes
+                                             << ", |theta + c.delta - y_d| " << worst_output << " rad");
   CHECK(worst_rigid / peak < 1e-9);
   CHECK(worst_modes < 1e-9);
   CHECK(worst_output < 1e-12);  // radians, y_d is O(1)
@@ -65,11 +64,13 @@ TEST_CASE("the paper's plan leaves every mode at rest at 0 and T", "[planner]") 
   for (double t : {0.0, 2.0}) {
     plan.evaluate(t, sample);
     for (int i = 0; i < 3; ++i) {
+      // eq. (13) leaves delta exactly zero at the ends; what is left is the tables' rounding, ~1e-14 of each peak
       CHECK(std::abs(sample.deflection(i)) < 1e-12 * peak_deflection(i));
       CHECK(std::abs(sample.deflection_rate(i)) < 1e-12 * peak_rate(i));
     }
   }
   plan.evaluate(2.0, sample);
+  // the 1.57 rad angle to ~400 ulps: the Chebyshev sum of degree 19 rounds each of its ~20 terms
   CHECK(sample.angle == Approx(kPi / 2).epsilon(0).margin(1e-13));
   CHECK(sample.clamped_angle == Approx(kPi / 2).epsilon(0).margin(1e-13));
 
@@ -99,12 +100,15 @@ TEST_CASE("the torque's end values follow the degree: 4 n_e + 3, 4 n_e + 5, 4 n_
   const auto smooth = paper_plan(2.0, 19);   // r = 9: torque and its rate start at zero
   auto sample = minimal.make_sample();
   minimal.evaluate(0.0, sample);
+  // first_nonzero is the closed form; the table holds it to the Chebyshev fit's ~1e-10 relative
   CHECK(sample.torque == Approx(first_nonzero(7, 2.0)).epsilon(1e-8));
   flat.evaluate(0.0, sample);
+  // rounding of the 2-mode cancellation at x = 0, ~1e-14 of the peak
   CHECK(std::abs(sample.torque) < 1e-12 * flat.peak_torque());
   CHECK(sample.torque_rate == Approx(first_nonzero(8, 2.0)).epsilon(1e-8));
   for (double t : {0.0, 2.0}) {
     smooth.evaluate(t, sample);
+    // the ends of a degree-19 table are zero to rounding (~1e-14 of the peak; the rate gains a factor degree^2 / T)
     CHECK(std::abs(sample.torque) < 1e-12 * smooth.peak_torque());
     CHECK(std::abs(sample.torque_rate) < 1e-11 * smooth.peak_torque());
   }
@@ -135,10 +139,10 @@ TEST_CASE("the plan holds the boundary states with zero torque outside [0, T]", 
   auto sample = plan.make_sample();
   CHECK(plan.evaluate(-0.5, sample) == flexarm::EvalStatus::before_start);
   CHECK(sample.torque == 0.0);
-  CHECK(std::abs(sample.angle) < 1e-14);
+  CHECK(std::abs(sample.angle) < 1e-14);  // the rest angle 0 from the table's first column: ~50 ulps of the move
   CHECK(plan.evaluate(7.0, sample) == flexarm::EvalStatus::after_end);
   CHECK(sample.torque == 0.0);
-  CHECK(sample.angle == Approx(kPi / 2).epsilon(0).margin(1e-13));
+  CHECK(sample.angle == Approx(kPi / 2).epsilon(0).margin(1e-13));  // the 1.57 rad final angle to ~400 ulps, as above
   CHECK(plan.evaluate(std::nan(""), sample) == flexarm::EvalStatus::not_finite_time);
   CHECK(sample.torque == 0.0);
   CHECK(plan.torque(std::nan("")) == 0.0);
@@ -152,6 +156,7 @@ TEST_CASE("the torque() fast path agrees with evaluate()", "[planner]") {
   for (int k = 0; k <= 200; ++k) {
     const double t = 2.0 * k / 200;
     plan.evaluate(t, sample);
+    // the same Chebyshev sum by another loop: a few ulps of the peak
     CHECK(plan.torque(t) == Approx(sample.torque).epsilon(0).margin(1e-14 * plan.peak_torque()));
   }
 }
@@ -166,6 +171,7 @@ TEST_CASE("a compile-time mode count gives the same plan as a run-time one", "[p
     const double t = 2.0 * k / 50;
     dynamic_plan.evaluate(t, a);
     fixed_plan.evaluate(t, b);
+    // Fixed and run-time sizes run the same sums, possibly vectorised in another order: a few ulps of each value.
     CHECK(b.torque == Approx(a.torque).epsilon(0).margin(1e-15 * dynamic_plan.peak_torque()));
     CHECK((b.deflection - a.deflection).cwiseAbs().maxCoeff() < 1e-17);
   }
@@ -216,7 +222,7 @@ TEST_CASE("a zero-length move gives a zero plan", "[planner]") {
   CHECK(plan.peak_torque() == 0.0);
   auto sample = plan.make_sample();
   plan.evaluate(1.0, sample);
-  CHECK(sample.angle == Approx(0.3).epsilon(0).margin(1e-15));
+  CHECK(sample.angle == Approx(0.3).epsilon(0).margin(1e-15));  // 0.3 rad to an ulp or two
 }
 
 TEST_CASE("a profile split into pieces gives the same plan as the single polynomial", "[planner]") {
@@ -233,12 +239,14 @@ TEST_CASE("a profile split into pieces gives the same plan as the single polynom
   const auto rest = [](double angle) { return flexarm::ArmState<double>::rest(angle, 3); };
   const flexarm::Plan<double> split(paper_model(), 2.0, pieces, 1, rest(0.0), rest(kPi / 2));
   CHECK(split.pieces() == 4);
+  // Four pieces refit the same polynomial: the two plans agree to their fits' rounding, ~1e-13 of the peak.
   CHECK(split.peak_torque() == Approx(single.peak_torque()).epsilon(1e-12));
   auto a = single.make_sample(), b = split.make_sample();
   for (int k = 0; k <= 400; ++k) {
     const double t = 2.0 * k / 400;
     single.evaluate(t, a);
     split.evaluate(t, b);
+    // (the fits' rounding, as for the peak; delta in absolute terms, far below its 1e-12-relative bounds above)
     CHECK(b.torque == Approx(a.torque).epsilon(0).margin(1e-13 * single.peak_torque()));
     CHECK(split.torque(t) == Approx(a.torque).epsilon(0).margin(1e-13 * single.peak_torque()));
     CHECK((b.deflection - a.deflection).cwiseAbs().maxCoeff() < 1e-15);

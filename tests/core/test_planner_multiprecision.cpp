@@ -47,7 +47,7 @@ TEST_CASE("double plans match a 50-digit plan to 1e-9 of the peak torque for n_e
         widen(model), flexarm::RestToRest<Wide>{Wide(0), Wide(1.5707963267948966), Wide(2)}, {degree, 1});
     const double error = torque_error([&](double t) { return plan.torque(t); }, reference);
     INFO("n_e = " << n << ", degree " << degree << ": relative torque error " << error);
-    CHECK(error < 1e-9);
+    CHECK(error < 1e-9);  // 1e-9 of the peak, as test_planner holds eqs. (2)-(3)
   }
 }
 
@@ -58,6 +58,7 @@ TEST_CASE("the naive monomial / Vandermonde / Q-inverse computation fails the sa
     const auto reference = flexarm::plan_rest_to_rest(
         widen(model), flexarm::RestToRest<Wide>{Wide(0), Wide(1.5707963267948966), Wide(2)}, {19, 1});
     const flexarm::naive::NaivePlan<double> naive(model, 0, 1.5707963267948966, 2.0, 19);
+    // in exact arithmetic the same torque: at n_e = 3 the Vandermonde's conditioning still leaves 5 digits
     CHECK(torque_error([&](double t) { return naive.torque(t); }, reference) < 1e-5);
   }
   // ... and by n_e = 10 cancellation in the monomials and the ill-conditioned Q leave nothing of it.
@@ -112,6 +113,6 @@ TEST_CASE("a transfer from a vibrating state to rest matches its 50-digit plan t
     }
     const double error = worst / static_cast<double>(reference.peak_torque());
     INFO("n_e = " << n << ", T = " << T << ": relative torque error " << error);
-    CHECK(error < 1e-9);
+    CHECK(error < 1e-9);  // 1e-9 of the peak, as test_planner holds eqs. (2)-(3)
   }
 }

@@ -53,7 +53,7 @@ TEST_CASE("replan: from a knocked state to the old goal in the old plan's remain
     INFO("t_now = " << t_now);
     const auto measured = knocked_state(plan, t_now);
     const auto next = flexarm::replan(plan, t_now, measured);
-    CHECK(next.duration() == Approx(2 - t_now).epsilon(1e-15));
+    CHECK(next.duration() == Approx(2 - t_now).epsilon(1e-15));  // the remaining time 2 - t_now, one subtraction
     // It starts at the measurement (the end check's 1e-6 bound is the plan's invariant; measured 1e-13)...
     auto sample = next.make_sample();
     next.evaluate(0.0, sample);

@@ -4,7 +4,6 @@
 
 #include <Eigen/Dense>
 #include <cmath>
-#include <cstdio>
 #include <flexarm/flexarm.hpp>
 #include <flexarm/planner.hpp>
 
@@ -58,7 +57,7 @@ TEST_CASE("robust plans stay exactly rest-to-rest on the nominal plant", "[robus
     CHECK(plan.degree() == 12 * m + 7);
     auto sample = plan.make_sample();
     plan.evaluate(2.0, sample);
-    CHECK(sample.deflection.cwiseAbs().maxCoeff() < 1e-14);
+    CHECK(sample.deflection.cwiseAbs().maxCoeff() < 1e-14);  // rounding of the tables' end columns (delta ~1e-3)
     // Duhamel on the nominal plant: 1e-9 of the plan's scale phi'(0) tau_max / omega_1^2.
     const double scale = paper_model().input_gains()(0) * plan.peak_torque() /
                          std::pow(paper_model().frequencies()(0), 2);
@@ -94,6 +93,7 @@ TEST_CASE("what robustness buys at +-10 % frequency error: docs/optimization.md'
   const Row table[] = {{1.0, 1, 9.13, 1.2e-2, 9.6e-5}, {1.0, 2, 9.42, 1.1e-2, 3.6e-3}, {1.0, 3, 9.08, 3.4e-3, 1.7e-3},
                        {2.0, 1, 2.79, 9.0e-6, 2.7e-7}, {2.0, 2, 3.91, 3.5e-6, 7.9e-8}, {2.0, 3, 4.47, 1.4e-5, 1.0e-7}};
   auto as_printed = [](double value, double printed, double unit) {
+    // (1e-9: a value printed exactly at half a unit still counts)
     return std::abs(value - printed) <= unit / 2 * (1 + 1e-9);
   };
   auto unit_of = [](double printed) { return std::pow(10.0, std::floor(std::log10(printed)) - 1); };  // 2 digits
@@ -102,9 +102,8 @@ TEST_CASE("what robustness buys at +-10 % frequency error: docs/optimization.md'
     const auto plan =
         flexarm::plan_rest_to_rest(paper_model(), RestToRest<double>{0, 1.5708, row.duration}, {0, row.m});
     const double low = residual_vibration(plan, -0.1), high = residual_vibration(plan, 0.1);
-    std::printf("robust T=%.1f m=%d degree=%d peak=%.4g N m residual(-10%%)=%.3e residual(+10%%)=%.3e rad\n",
-                row.duration, row.m, plan.degree(), plan.peak_torque(), low, high);
-    INFO("T = " << row.duration << " s, m = " << row.m);
+    INFO("T = " << row.duration << " s, m = " << row.m << ": degree " << plan.degree() << ", peak "
+                << plan.peak_torque() << " N m, residual " << low << " rad at -10 %, " << high << " rad at +10 %");
     CHECK(plan.degree() == 12 * row.m + 7);
     CHECK(as_printed(plan.peak_torque(), row.peak, 0.01));
     CHECK(as_printed(low, row.below, unit_of(row.below)));

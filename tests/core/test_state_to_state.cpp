@@ -27,6 +27,7 @@ void check_reaches(const ModalModel<double>& model, const ArmState<double>& init
   const auto plan = flexarm::plan_state_to_state(model, initial, target, duration);
   auto sample = plan.make_sample();
   plan.evaluate(0.0, sample);
+  // the initial state from the tables at x = 0: rounding of sums of ~30 terms, rates with a 1 / T and a degree^2
   CHECK(sample.angle == Approx(initial.angle).epsilon(0).margin(1e-12));
   CHECK(sample.angle_rate == Approx(initial.angle_rate).epsilon(0).margin(1e-11));
   CHECK((sample.deflection - initial.deflection).cwiseAbs().maxCoeff() < 1e-12);
@@ -44,6 +45,7 @@ void check_reaches(const ModalModel<double>& model, const ArmState<double>& init
     const auto end = flexarm::testing::mode_response<double>(
         [&](double t) { return plan.torque(t); }, model.frequencies()(i), model.damping()(i), model.input_gains()(i),
         duration, initial.deflection(i), initial.deflection_rate(i));
+    // Duhamel's quadrature of the torque (exact to ~1e-13 of the peak) against the 1e-10 the plan's own states meet
     CHECK(std::abs(end.deflection - target.deflection(i)) < 1e-10 * size);
     CHECK(std::abs(end.deflection_rate - target.deflection_rate(i)) < 1e-10 * rate_size);
   }
@@ -77,6 +79,7 @@ TEST_CASE("state-to-state between rest states is the rest-to-rest plan", "[state
   const auto rest = flexarm::plan_rest_to_rest(model, flexarm::RestToRest<double>{0.0, 1.0, 2.0});
   for (int k = 0; k <= 100; ++k) {
     const double t = 0.02 * k;
+    // a transfer between rest states is the rest-to-rest plan by another path: the same numbers to rounding
     CHECK(transfer.torque(t) == Approx(rest.torque(t)).epsilon(0).margin(1e-13 * rest.peak_torque()));
   }
 }
@@ -117,6 +120,8 @@ TEST_CASE("state-to-state to rest: the window of T for n_e = 1, 3, 6 and 10, by 
     auto sample = plan.make_sample();
     for (int k = 0; k <= 50; ++k) {
       plan.evaluate(T * k / 50, sample);
+      // eq. (2) from two table rows fitted apart (torque and theta''): their rounding, which for the long, many-piece
+      // plans of up to 10 modes reaches far above a double's 1e-16
       CHECK(model.total_inertia() * sample.angle_acceleration ==
             Approx(sample.torque).epsilon(0).margin(1e-9 * plan.peak_torque()));
     }
@@ -150,6 +155,8 @@ TEST_CASE("state-to-state to rest with damping (eq. (14)), at a short and a long
     const auto initial = vibrating_state(3);
     const auto plan = flexarm::plan_state_to_state(damped, initial, ArmState<double>::rest(1.2, 3), T);
     const auto reached = plan.response_to_torque(initial);
+    // the plan's own integration from the initial state, in joint-angle units against the 1.1 rad transfer: 1e-9 of it,
+    // 1000x inside the planner's 1e-6 guard
     CHECK(std::abs(reached.angle - 1.2) <= 1e-9 * 1.1);
     CHECK(std::abs(reached.angle_rate) * T <= 1e-9 * 1.1);
     CHECK(damped.input_gains().cwiseProduct(reached.deflection).cwiseAbs().maxCoeff() <= 1e-9 * 1.1);
@@ -171,8 +178,10 @@ TEST_CASE("state-to-state to rest is the rest-to-rest move plus the state's own 
     const double scale = rest.peak_torque() + stop.peak_torque();
     for (int k = 0; k <= 400; ++k) {
       const double t = T * k / 400;
+      // superposition of two plans of one linear model: exact but for rounding, which grows with the sums' ~1e3
+      // cancellation
       CHECK(plan.torque(t) == Approx(rest.torque(t) + stop.torque(t)).epsilon(0).margin(1e-10 * scale));
     }
-    CHECK(plan.peak_torque() <= (1 + 1e-10) * scale);
+    CHECK(plan.peak_torque() <= (1 + 1e-10) * scale);  // the triangle inequality, to the superposition's rounding
   }
 }

@@ -47,6 +47,7 @@ TEST_CASE("a constant torque: the closed forms of the undamped and damped oscill
   }
   double angle = 0.2, rate = -0.1;
   flexarm::detail::rigid_step<double>(constant(tau0), 0.5, width, angle, rate);
+  // eq. (2) in closed form over one piece: a few ulps
   CHECK(angle == Approx(0.2 - 0.1 * width + tau0 * width * width / (2 * 0.5)).epsilon(1e-15));
   CHECK(rate == Approx(-0.1 + tau0 * width / 0.5).epsilon(1e-15));
 }
@@ -67,6 +68,7 @@ TEST_CASE("the paper's plan: the torque's response against Duhamel's integral in
         [&](long double t) { return static_cast<long double>(plan.torque(static_cast<double>(t))); },
         model.frequencies()(i), 0.0L, model.input_gains()(i), 2.0L, initial.deflection(i),
         initial.deflection_rate(i));
+    // against a long-double Duhamel quadrature: a few ulps of delta ~1e-3 and of its rate, omega_3 times larger
     CHECK(reached.deflection(i) == Approx(static_cast<double>(reference.deflection)).epsilon(0).margin(1e-15));
     CHECK(reached.deflection_rate(i) ==
           Approx(static_cast<double>(reference.deflection_rate)).epsilon(0).margin(1e-13));
@@ -93,6 +95,8 @@ TEST_CASE("the two methods agree where both are accurate; the quadrature takes o
       const auto fast =
           flexarm::detail::particular_solution_step<double>(torque, omega, zeta, 10.0, start, 2.0, rounding);
       const auto slow = flexarm::detail::quadrature_step<double>(torque, omega, zeta, 10.0, start, 2.0);
+      // the particular solution's rounding estimate: its terms fall fast for omega T = 287 and above;
+      // the two methods then agree to a few ulps, as for the constant torque above
       CHECK(rounding < 1e-18);
       CHECK(fast.deflection == Approx(slow.deflection).epsilon(0).margin(1e-15));
       CHECK(fast.rate == Approx(slow.rate).epsilon(0).margin(1e-13));
@@ -191,6 +195,7 @@ TEST_CASE("the DCT-I by FFT equals the cosine sums, both ways", "[chebyshev]") {
   for (int m = 0; m <= intervals; m += 7) {
     const long double u = -std::cos(pi * m / intervals);
     const long double expected = boost::math::chebyshev_clenshaw_recurrence(wide.data(), wide.size(), u);
+  
     CHECK(std::abs(on_grid[static_cast<std::size_t>(m)] - static_cast<double>(expected)) <= 1e-14 * c.cwiseAbs().sum());
   }
 }
@@ -213,10 +218,11 @@ TEST_CASE("the step's derivatives at all nodes at once equal derivative() in lon
       for (int j = 0; j <= n; ++j) expected(j) = reference.derivative(k, static_cast<long double>(x(j)));
       const long double largest = expected.cwiseAbs().maxCoeff();
       for (int j = 0; j <= n; ++j)
+        // the profile's derivative tables in double against long double: ~1e3 ulps of each row's largest
         CHECK(std::abs(table(k, j) - expected(j)) <= 1e-13 * largest);
     }
     for (int j = 0; j <= n; ++j)  // 1 - s = s(1 - x) (1 - x is exact for x >= 1/2), to a few ulps of itself
       CHECK(complement(j) == Approx(static_cast<double>(reference.step(1 - static_cast<long double>(x(j)))))
-                                 .epsilon(1e-14).margin(1e-300));
+                                 .epsilon(1e-14).margin(1e-300));  // (margin: below 1e-300 the step is zero in both)
   }
 }

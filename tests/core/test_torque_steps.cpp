@@ -99,7 +99,7 @@ TEST_CASE("torque steps: exact states between the samples, and the end check", "
                                                                 [](double a, double b) {
                                                                   return std::abs(a) < std::abs(b);
                                                                 })))
-                                  .epsilon(1e-12));
+                                  .epsilon(1e-12));  // (the peak is a level itself, found by sampling: rounding only)
 
   // Steps that leave the modes vibrating are refused by the Plan's end check.
   TorqueSteps<double> off = steps;
@@ -213,6 +213,7 @@ TEST_CASE("held-torque table: the plan's states at every tick and between, in 36
   for (const int k : {0, 1, 825, 1999, 2000}) {
     table->evaluate_tick(k, at_tick);
     plan.evaluate(k * 1e-3, exact);
+    // float: the stored state rounded to 2^-24, ~1e-7 of theta_c ~ 1.6 rad and of delta_3 ~1e-3, with 10x room
     CHECK(double(at_tick.clamped_angle) == Approx(exact.clamped_angle).margin(1e-6));
     CHECK(double(at_tick.deflection[2]) == Approx(exact.deflection(2)).margin(1e-9));
   }

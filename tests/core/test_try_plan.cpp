@@ -47,6 +47,7 @@ TEST_CASE("try_plan_*: a plan when planning succeeds, the same as the throwing p
   const auto rest = flexarm::ArmState<double>::rest(0, 3), there = flexarm::ArmState<double>::rest(kQuarterTurn, 3);
   const auto transfer = flexarm::try_plan_state_to_state(paper_model(), rest, there, 2.0);
   REQUIRE(transfer.ok());
+  // the end check's bound: 1e-6 of the move
   CHECK(transfer.plan->final_state().angle == Approx(kQuarterTurn).epsilon(0).margin(1e-6 * kQuarterTurn));
 }
 
