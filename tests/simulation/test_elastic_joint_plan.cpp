@@ -39,6 +39,7 @@ Outcome run(const ArmParameters<double>& arm, double duration, bool pd) {
   const auto plant = ModalModel<double>::from_arm(arm, 10);
   const auto plan = plan_rest_to_rest(ModalModel<double>::from_arm(arm, 3), RestToRest<double>{0, kFinal, duration});
   SimulationOptions options;
+  // rtol 1e-12: the integration floor ~1e-12 of the peak deflection (SimulationOptions), below the residuals compared
   options.relative_tolerance = 1e-12;
   options.absolute_tolerance = 1e-14;
   options.method = Method::adams;
@@ -59,7 +60,7 @@ TEST_CASE("a plan for the elastic joint ends at rest on a 10-mode plant as today
   const bool pd = GENERATE(false, true);
   const Outcome elastic = run(matlab_arm(payload, 100.0), duration, pd);
   const Outcome rigid = run(matlab_arm(payload, std::numeric_limits<double>::infinity()), duration, pd);
-  WARN("Mp = " << payload << " kg, T = " << duration << " s, " << (pd ? "PD + feedforward" : "feedforward")
+  INFO("Mp = " << payload << " kg, T = " << duration << " s, " << (pd ? "PD + feedforward" : "feedforward")
                << ": elastic |delta| tail/peak = " << elastic.deflection_ratio << ", energy = "
                << elastic.energy_ratio << ", peak torque = " << elastic.peak_torque
                << " N m; rigid: " << rigid.deflection_ratio << ", " << rigid.energy_ratio << ", "

@@ -120,7 +120,7 @@ TEST_CASE("PD + feedforward, eq. (15): exponential convergence on a perturbed pl
   const auto summary = summarize_residual(with_pd, c.plant, kT + 8, kFinal);
   const auto open_summary = summarize_residual(open_loop, c.plant, kT + 8, kFinal);
 
-  WARN(c.name << " (k_p = " << kKp << ", k_d = " << kKd << "): predicted decay " << predicted
+  INFO(c.name << " (k_p = " << kKp << ", k_d = " << kKd << "): predicted decay " << predicted
               << " 1/s; measured with PD: theta_c " << pd_angle.rate << " 1/s, vibration amplitude "
               << pd_vibration.rate << " 1/s; |theta_c - theta_f| " << pd_angle.first_window << " -> "
               << pd_angle.last_window << " rad, sqrt(E) " << pd_vibration.first_window << " -> "

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <sstream>
 #include <flexarm/arm_parameters.hpp>
 #include <flexarm/beam_modes.hpp>
 #include <flexarm/modal_model.hpp>
@@ -65,12 +66,13 @@ TEST_CASE("the paper's example: 90 deg in T = 2 s, n_e = 3, degree 19, on the ma
     state_error = std::max(state_error, (s.deflection - desired.deflection).cwiseAbs().maxCoeff());
     state_error = std::max(state_error, std::abs(s.clamped_angle - desired.clamped_angle));
   }
-  WARN("paper example, " << (method == Method::bdf ? "BDF" : "Adams") << ", " << result.statistics.steps
+  INFO("paper example, " << (method == Method::bdf ? "BDF" : "Adams") << ", " << result.statistics.steps
                          << " steps: |delta(T)|/peak = " << deflection_ratio << ", |delta'(T)|/peak = " << rate_ratio
                          << ", tail energy/peak = " << energy_ratio << ", max |theta_c - theta_f| tail = "
                          << summary.max_clamped_error << ", max |sim - plan| = " << state_error
                          << ", peak |delta| = " << summary.peak_deflection_during_move);
-  // The issue's acceptance levels.
+  // 100x and 1e5x the integration floor at rtol 1e-10 (~1e-10 of the peak deflection, ~1e-17 of the peak
+  // energy: SimulationOptions).
   CHECK(deflection_ratio < 1e-8);
   CHECK(rate_ratio < 1e-8);
   CHECK(energy_ratio < 1e-12);
@@ -88,10 +90,11 @@ TEST_CASE("the paper's example: 90 deg in T = 2 s, n_e = 3, degree 19, on the ma
     const auto rigid_summary = summarize_residual(rigid, model, kT, kFinal);
     const double rigid_energy_ratio =
         rigid_summary.max_vibration_energy / rigid_summary.peak_vibration_energy_during_move;
-    WARN("rigid quintic: tail energy/peak = " << rigid_energy_ratio << ", tail max |delta| = "
+    INFO("rigid quintic: tail energy/peak = " << rigid_energy_ratio << ", tail max |delta| = "
                                               << rigid_summary.max_deflection << ", tail max |y_t - theta_f| = "
                                               << rigid_summary.max_tip_error << " rad; planned: "
                                               << summary.max_tip_error << " rad");
+    // unshaped: of the order of the move's own energy, where the plan leaves < 1e-12
     CHECK(rigid_energy_ratio > 1e-3);
     CHECK(rigid_summary.max_vibration_energy > 1e8 * summary.max_vibration_energy);
     CHECK(rigid_summary.max_tip_error > 1e4 * summary.max_tip_error);
@@ -118,16 +121,18 @@ TEST_CASE("insensitive to neglected higher modes: plan with n_e = 1, 2, 3, simul
                     summary.max_vibration_energy / summary.peak_vibration_energy_during_move};
   };
   std::vector<Residual> residual;
+  std::ostringstream measured;
   for (int n : {1, 2, 3}) {
     const auto plan = plan_rest_to_rest(ModalModel<double>::from_arm(arm, n), RestToRest<double>{0, kFinal, kT});
     residual.push_back(residual_of(plan));
-    WARN("n_e = " << n << " (degree " << plan.degree() << ") on 10 modes, tail [T, T + 2 s]: max |y_t - theta| = "
-                  << residual.back().tip_oscillation << " rad, max |delta| / peak = " << residual.back().deflection_ratio
-                  << ", energy / peak = " << residual.back().energy_ratio);
+    measured << "n_e = " << n << " (degree " << plan.degree() << ") on 10 modes, tail [T, T + 2 s]: "
+             << "max |y_t - theta| = " << residual.back().tip_oscillation << " rad, max |delta| / peak = " << residual.back().deflection_ratio
+             << ", energy / peak = " << residual.back().energy_ratio << "\n";
   }
+  INFO(measured.str());
   // The floor: the 10-mode plan on the 10-mode plant neglects no mode; what is left is the integration.
   const Residual floor = residual_of(plan_rest_to_rest(plant, RestToRest<double>{0, kFinal, kT}));
-  WARN("integration floor (n_e = 10 planned and simulated, Adams, rtol 1e-12): max |y_t - theta| = "
+  INFO("integration floor (n_e = 10 planned and simulated, Adams, rtol 1e-12): max |y_t - theta| = "
        << floor.tip_oscillation << " rad, max |delta| / peak = " << floor.deflection_ratio
        << ", energy / peak = " << floor.energy_ratio);
 

@@ -158,6 +158,7 @@ TEST_CASE("an integration CVODE cannot complete: SimulationError with CVODE's me
   }
   SECTION("a tolerance too small for double precision") {
     SimulationOptions options;
+    // far below double's 1e-16: CVODE must refuse it
     options.relative_tolerance = 1e-300;
     options.absolute_tolerance = 1e-300;
     std::string message;

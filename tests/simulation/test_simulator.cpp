@@ -72,9 +72,6 @@ TEST_CASE("constant torque: theta = tau t^2 / 2J, delta_i = phi_i'(0) tau (1 - c
   CHECK(result.statistics.steps > 0);
   CHECK(result.statistics.rhs_evaluations > result.statistics.steps);
   CHECK(result.statistics.jacobian_evaluations > 0);  // the Jacobian is given to CVODE and used
-  WARN("constant torque, " << (method == Method::bdf ? "BDF" : "Adams") << ": steps " << result.statistics.steps
-                           << ", rel. errors angle " << angle_error / angle_peak << ", deflection "
-                           << deflection_error / deflection_peak << ", rate " << rate_error / rate_peak);
 }
 
 TEST_CASE("free damped oscillation of every mode, theta at rest") {
@@ -88,6 +85,7 @@ TEST_CASE("free damped oscillation of every mode, theta at rest") {
 
   double error = 0, peak = 0;
   for (const auto& s : result.samples) {
+    // no torque: theta'' = 0 is integrated exactly, up to the rounding of 0.3 rad over the steps
     CHECK(s.angle == Approx(0.3).margin(1e-14));
     CHECK(std::abs(s.angle_rate) < 1e-14);
     for (int i = 0; i < 3; ++i) {
@@ -107,6 +105,7 @@ TEST_CASE("free damped oscillation of every mode, theta at rest") {
     const auto& a = result.samples[k - 1];
     const auto& b = result.samples[k];
     CHECK(vibration_energy(plant, b.deflection, b.deflection_rate) <=
+          // (CVODE's per-step relative error, rtol 1e-10, with 10x room)
           vibration_energy(plant, a.deflection, a.deflection_rate) * (1 + 1e-9));
   }
 }
@@ -126,10 +125,11 @@ TEST_CASE("state feedback on theta: J theta'' = -k theta - c theta' is a damped 
   for (const auto& s : result.samples) {
     const double exact = std::exp(-z * wn * s.time) * (std::cos(wd * s.time) + z * wn / wd * std::sin(wd * s.time));
     error = std::max(error, std::abs(s.angle - exact));
+    // the law's own arithmetic on the sampled state: an ulp or two
     CHECK(s.torque == Approx(-k * s.angle - c * s.angle_rate).epsilon(1e-14).margin(1e-15));
   }
   INFO("error " << error);
-  CHECK(error < 1e-8);
+  CHECK(error < 1e-8);  // rad, of a unit start: rtol 1e-10 over ~3 periods, with room
 }
 
 TEST_CASE("torque saturation clips |tau| to the limit") {
@@ -144,6 +144,7 @@ TEST_CASE("torque saturation clips |tau| to the limit") {
     if (s.time < 0.5) {
       CHECK(s.torque == 0.25);
       CHECK(s.torque_saturated);
+      // theta'' = tau / J integrated exactly by any order >= 2: CVODE's rtol 1e-10, with room
       CHECK(s.angle == Approx(0.25 * s.time * s.time / (2 * J)).epsilon(1e-8).margin(1e-14));
     } else {
       CHECK(s.torque == -0.1);
@@ -174,7 +175,7 @@ TEST_CASE("a breakpoint at a torque step keeps the piecewise closed form") {
   const auto [error_across, steps_across] = check_run({});
   INFO("with the breakpoint: error " << error << " in " << steps << " steps; stepping across: " << error_across
                                      << " in " << steps_across << " steps");
-  CHECK(error < 1e-10);
+  CHECK(error < 1e-10);  // rad: with a stop at the step each part is integrated exactly but for rtol 1e-10
   CHECK(steps < steps_across);  // CVODE does not have to find the kink by rejecting steps
 }
 
@@ -214,6 +215,7 @@ TEST_CASE("outputs: one sample gives the initial state, and no tip gains give a 
   CHECK(s.time == 2.0);
   CHECK(s.angle == 0.1);
   CHECK(s.torque == 0.5);
+  // eq. (4): one product and a sum
   CHECK(s.clamped_angle == Approx(0.1 + plant.input_gains()(0) * 1e-3).epsilon(1e-15));
   CHECK(std::isnan(s.tip_angle));
   CHECK(result.statistics.steps == 0);
@@ -225,5 +227,5 @@ TEST_CASE("vibration energy is 1/2 sum (delta_i'^2 + w_i^2 delta_i^2)") {
   double expected = 0;
   for (int i = 0; i < 3; ++i)
     expected += 0.5 * (v(i) * v(i) + std::pow(plant.frequencies()(i) * d(i), 2));
-  CHECK(vibration_energy(plant, d, v) == Approx(expected).epsilon(1e-14));
+  CHECK(vibration_energy(plant, d, v) == Approx(expected).epsilon(1e-14));  // the same sum in another order: a few ulps
 }
