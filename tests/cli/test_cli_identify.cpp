@@ -89,6 +89,7 @@ TEST_CASE("excite -> experiment -> identify -> plan: the plan's modes are the tr
   for (int i = 0; i < 3; ++i) {
     const auto& mode = model.at("modes")[static_cast<std::size_t>(i)];
     INFO("mode " << i + 1);
+    // the requirement above: frequencies 2e-4, gains 5e-3, damping 5e-2 (relative)
     CHECK(mode.at("omega").get<double>() == Approx(truth.frequencies()(i)).epsilon(2e-4));
     CHECK(mode.at("input_gain").get<double>() == Approx(truth.input_gains()(i)).epsilon(5e-3));
     CHECK(mode.at("damping").get<double>() == Approx(truth.damping()(i)).epsilon(5e-2));
@@ -108,6 +109,7 @@ TEST_CASE("identify: JSON, a tip sensor, the model on stdout and the report on s
   const auto truth = ten_mode_arm();
   for (std::size_t i = 0; i < 2; ++i) {
     const auto index = static_cast<Eigen::Index>(i);
+    // (the frequencies' 2e-4, as above)
     CHECK(modes[i].at("frequency_hz").get<double>() * kTwoPi == Approx(truth.frequencies()(index)).epsilon(2e-4));
     // Tip gains: the library's 40 s test bound (1e-3 relative, measured 2.5e-4).
     CHECK(modes[i].at("tip_gain").get<double>() == Approx(truth.tip_gains()(index)).epsilon(1e-3));

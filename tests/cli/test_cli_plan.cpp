@@ -71,6 +71,7 @@ TEST_CASE("modes prints the paper's three frequencies") {
 
   const auto json = nlohmann::json::parse(run({"modes", "--format", "json"}).out);
   REQUIRE(json["model"]["modes"].size() == 3);
+  // half a unit of the printed 4th decimal
   CHECK(json["model"]["modes"][0]["frequency_hz"].get<double>() == Approx(4.0524).margin(5e-5));
   const auto csv = parse_csv(run({"modes", "--format", "csv", "--modes", "5"}).out);
   CHECK(csv.rows.size() == 5);
@@ -181,6 +182,7 @@ TEST_CASE("plan options: degree, modes, robust order, angles in degrees, a state
   CHECK(json["plan"]["degree"] == 21);
   CHECK(json["model"]["modes"].size() == 2);
   CHECK(json["samples"]["t"].size() == 2001);
+  // the angle printed with 17 digits: an ulp
   CHECK(json["plan"]["final_angle"].get<double>() == Approx(M_PI / 2).epsilon(1e-15));
   CHECK(json["plan"]["peak_torque"].get<double>() > 0);
 
@@ -189,11 +191,13 @@ TEST_CASE("plan options: degree, modes, robust order, angles in degrees, a state
   CHECK(robust["plan"]["robust_order"] == 2);
 
   const auto back = parse_csv(run({"plan", "--from", "-30", "--to", "10"}).out);
+  // -30 deg in rad, printed with 17 digits: a few ulps
   CHECK(std::strtod(back.rows.front()[3].c_str(), nullptr) == Approx(-M_PI / 6).epsilon(1e-14));
 
   const auto state = run({"plan", "--from-rate", "5", "--from-deflection", "0.001,0,0"});
   REQUIRE(state.status == 0);
   const auto csv = parse_csv(state.out);
+  // the initial state as given, printed with 17 digits: an ulp of each (margin: absolute, the values are ~1e-3)
   CHECK(std::strtod(csv.rows.front()[8].c_str(), nullptr) == Approx(0.001).margin(1e-12));
   CHECK(std::strtod(csv.rows.front()[4].c_str(), nullptr) == Approx(5 * M_PI / 180).margin(1e-12));
 }
@@ -223,6 +227,7 @@ TEST_CASE("parameters: a flag per key overrides the file; an identified model gi
   REQUIRE(identified.rows.size() == physical.rows.size());
   for (std::size_t k = 0; k < physical.rows.size(); k += 100)
     CHECK(std::strtod(identified.rows[k][1].c_str(), nullptr) ==
+          // the same model through frequencies, gains and J read back with 17 digits: the plan's 1e-9 relative accuracy
           Approx(std::strtod(physical.rows[k][1].c_str(), nullptr)).epsilon(1e-9).margin(1e-12));
 
   // Damping: one ratio for every mode.

@@ -42,6 +42,7 @@ TEST_CASE("simulate: a disturbed move replanned from the plant's state ends at r
 
   CHECK(replanned["disturbance"]["width"].get<double>() == 1e-3);
   CHECK(replanned["replan"]["at"].get<double>() == 0.9);
+  // the remaining time 2 - 0.9, one subtraction
   CHECK(replanned["replan"]["duration"].get<double>() == Approx(1.1).epsilon(1e-15));
   CHECK(disturbed.find("replan") == disturbed.end());
 }
