@@ -107,7 +107,7 @@ TEST_CASE("two-link simulator: no torque, no damping: the energy T + V stays con
   SimulationOptions options;
   options.method = Method::adams;      // non-stiff: Adams takes fewer, higher-order steps, each adding to the drift
   options.relative_tolerance = 1e-13;  // measured drift 1e-11 of the energy at 1e-13 (docs/two_link.md)
-  options.absolute_tolerance = 1e-15;
+  options.absolute_tolerance = 1e-15;  // atol: ~1e-12 of the smallest state component (delta ~1e-4)
   const auto result = simulate_two_link(
       model, [](double, const TwoLinkState<double>&) { return Eigen::Vector2d(0, 0); }, initial,
       uniform_times(0, 2, 200), options);
@@ -115,7 +115,7 @@ TEST_CASE("two-link simulator: no torque, no damping: the energy T + V stays con
   double drift = 0;
   for (const auto& s : result.samples) drift = std::max(drift, std::abs(s.energy - e0));
   INFO("energy " << e0 << " J, drift " << drift / e0 << ", steps " << result.statistics.steps);
-  CHECK(drift < 1e-10 * e0);
+  CHECK(drift < 1e-10 * e0);  // the measured 1e-11 drift, with 10x room
   // The energy is exchanged between the links and the modes, so the run is a test of the coupling: the elbow moves.
   CHECK(std::abs(result.samples.back().angles(1) - 1.0) > 0.5);
 }
@@ -129,6 +129,7 @@ TEST_CASE("two-link simulator: with torques and damping, the energy changes by t
   };
   SimulationOptions options;
   options.method = Method::adams;
+  // rtol 1e-13: the power balance below is checked to 1e-8 of the energy change
   options.relative_tolerance = 1e-13;
   options.absolute_tolerance = 1e-15;
   const int intervals = 4000;  // Simpson's rule on the sampled power, h = 0.5 ms against the 3rd mode's 34 ms period

@@ -23,7 +23,7 @@ EndState run_on_nonlinear_arm(const TwoLinkPlan<double>& plan, const TwoLinkMove
   const TwoLinkModel<double>& model = plan.model();
   SimulationOptions options;
   options.relative_tolerance = 1e-12;  // the integration floor ~1e-11 of the peak deflection, far under 1e-6
-  options.absolute_tolerance = 1e-14;
+  options.absolute_tolerance = 1e-14;  // atol: far below the ~1e-6 deflections left at T
   options.method = Method::adams;
   const auto run = simulate_two_link(model, two_link_feedforward_law(plan),
                                      TwoLinkState<double>::rest(move.initial_angles, model.modes()),
@@ -83,7 +83,7 @@ TEST_CASE("two-link plan: the laboratory arm, shoulder and elbow 90 deg in 2 s, 
                                       << end.modal_residual << " of the peak deflection " << end.peak_deflection);
   INFO("linearised plan: angle error " << linear_end.angle_error << " rad, rate " << linear_end.rate_error
                                        << " rad/s, modal residual " << linear_end.modal_residual);
-  // The issue's figure: within 1e-6 of the move (angles) and of the largest deflection (modes), open loop.
+  // The requirement: within 1e-6 of the move (angles) and of the largest deflection (modes), open loop.
   CHECK(end.angle_error < 1e-6);
   CHECK(end.rate_error < 1e-6);
   CHECK(end.modal_residual < 1e-6);
@@ -105,6 +105,7 @@ TEST_CASE("two-link plan: the end residual against T and against the elbow's sta
   INFO("T " << duration << " s, elbow from " << elbow << " deg: Newton " << plan.newton_iterations()
             << ", nonlinear residual " << end.modal_residual << ", angle " << end.angle_error
             << " rad; linearised residual " << linear.modal_residual << ", angle " << linear.angle_error << " rad");
+  // (the same 1e-6 of the move and of the largest deflection as above)
   CHECK(end.angle_error < 1e-6);
   CHECK(end.modal_residual < 1e-6);
   CHECK(linear.modal_residual > end.modal_residual);
