@@ -17,6 +17,7 @@ simulation::ResidualSummary tail(const Plan<double>& plan, const ModalModel<doub
   simulation::SimulationOptions options;
   options.breakpoints = plan.breakpoints();
   options.method = simulation::Method::adams;
+  // rtol 1e-12: the integration floor ~1e-12 of the peak deflection (SimulationOptions), where both plans end
   options.relative_tolerance = 1e-12;
   options.absolute_tolerance = 1e-14;
   const double T = plan.duration();
@@ -34,7 +35,7 @@ TEST_CASE("bang-coast-bang vs the 19th degree, simulated: same residual, >= 70 %
   const auto a = tail(bcb, model), b = tail(polynomial, model);
   const double ratio_bcb = a.max_deflection / a.peak_deflection_during_move;
   const double ratio_polynomial = b.max_deflection / b.peak_deflection_during_move;
-  WARN("3-mode plant, tail max |delta| / peak: bang-coast-bang " << ratio_bcb << ", polynomial " << ratio_polynomial
+  INFO("3-mode plant, tail max |delta| / peak: bang-coast-bang " << ratio_bcb << ", polynomial " << ratio_polynomial
                                                                  << "; tail energy " << a.max_vibration_energy << ", "
                                                                  << b.max_vibration_energy << "; peak torque "
                                                                  << a.peak_torque << ", " << b.peak_torque);

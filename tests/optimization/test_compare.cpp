@@ -34,7 +34,7 @@ TEST_CASE("compare at tau_max = 1 N m: every method within the limit, minimum ti
   REQUIRE(comparison.methods.size() == 10);
   const double floor_time = comparison.rigid_time;
   for (const auto& row : comparison.methods) {
-    WARN(row.label << ": T = " << row.duration << " s (" << row.duration / floor_time << " x rigid), peak " << row.peak
+    INFO(row.label << ": T = " << row.duration << " s (" << row.duration / floor_time << " x rigid), peak " << row.peak
                    << ", rms " << row.rms << ", floor ratio " << row.floor_ratio << ", residual " << row.residual
                    << " % / 5 %: " << row.residual_at[0] << " / 10 %: " << row.residual_at[1] << " / 20 %: "
                    << row.residual_at[2] << " (" << row.seconds << " s)");
@@ -59,7 +59,7 @@ TEST_CASE("compare at tau_max = 1 N m: every method within the limit, minimum ti
   // The claim: faster than the ZVD-shaped bang-bang at the same peak.
   const double zvd = find(comparison, ComparedMethod::zvd).duration;
   const double fastest = find(comparison, ComparedMethod::minimum_time).duration;
-  WARN("minimum time " << fastest << " s against ZVD " << zvd << " s: " << 100 * (1 - fastest / zvd) << " % faster");
+  INFO("minimum time " << fastest << " s against ZVD " << zvd << " s: " << 100 * (1 - fastest / zvd) << " % faster");
   CHECK(fastest < zvd);
   // The robust move keeps its band: within 5 % (+ the dense-scan margin) at 5 % and 10 % off.
   CHECK(find(comparison, ComparedMethod::robust_minimum_time).residual_at[1] <= 5 * (1 + 1e-6));
@@ -93,7 +93,7 @@ TEST_CASE("equal robustness: the robust minimum-time move against ZVD and EI at 
           "[optimization][compare][robust]") {
   const ShaperType shaper = GENERATE(ShaperType::zvd, ShaperType::ei);
   const MatchedRobustness matched = matched_robustness(paper_model(), kMove, 1.0, shaper);
-  WARN(shaper_name(shaper) << ": band +-" << 100 * matched.band << " % at " << 100 * matched.tolerance
+  INFO(shaper_name(shaper) << ": band +-" << 100 * matched.band << " % at " << 100 * matched.tolerance
                            << " %; shaped " << matched.shaper_duration << " s, robust minimum time "
                            << matched.robust_duration << " s (" << 100 * (1 - matched.robust_duration / matched.shaper_duration)
                            << " % faster), worst residual over the band " << 100 * matched.robust_worst << " % ("
@@ -111,6 +111,7 @@ TEST_CASE("compare at tau_max = 3 N m: the fixed shapes reach the limit where pl
   options.methods = {ComparedMethod::polynomial, ComparedMethod::bang_coast_bang, ComparedMethod::zvd};
   const Comparison comparison = compare_methods(paper_model(), kMove, options);
   for (const ComparedMethod fixed : {ComparedMethod::polynomial, ComparedMethod::bang_coast_bang})
+    // T rescaled until the peak is tau_max, to 1e-10 in T (1/T^2 in torque), with room
     CHECK(find(comparison, fixed).peak == Approx(3.0).epsilon(1e-8));
   CHECK(find(comparison, ComparedMethod::bang_coast_bang).duration < find(comparison, ComparedMethod::zvd).duration);
 }

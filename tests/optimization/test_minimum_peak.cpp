@@ -24,7 +24,7 @@ const double kFinal = flexarm::testing::kQuarterTurn;
 double simulated_residual(const Plan<double>& plan) {
   simulation::SimulationOptions options;
   options.breakpoints = plan.breakpoints();
-  options.relative_tolerance = 1e-11;
+  options.relative_tolerance = 1e-11;  // the floor ~1e-11 of the peak deflection, far below the 1e-7 residual required
   const double T = plan.duration();
   const auto result = simulation::simulate(plan.model(), simulation::feedforward_law(plan), {},
                                            simulation::uniform_times(0, T + 1, 2000), options);
@@ -39,9 +39,10 @@ TEST_CASE("minimum peak at T = 2 s: within 5 % of the piecewise-constant optimum
   const auto best = minimum_peak_plan(paper_model(), move);
   const auto zoh = minimum_peak_piecewise_constant(paper_model(), move, 400);
   const auto polynomial = plan_rest_to_rest(paper_model(), move);
-  WARN("minimum peak " << best.peak << " N m (LP bound " << best.lp_bound << ", " << best.lp_solves
+  INFO("minimum peak " << best.peak << " N m (LP bound " << best.lp_bound << ", " << best.lp_solves
                        << " LPs), piecewise-constant optimum " << zoh.peak << " N m, rigid floor " << best.rigid_floor
                        << " N m, 19th degree " << polynomial.peak_torque() << " N m");
+  // J theta_f in closed form: a product, an ulp or two
   CHECK(best.rigid_floor == Approx(paper_model().total_inertia() * kFinal).epsilon(1e-14));
   CHECK(zoh.peak >= best.rigid_floor);
   CHECK(zoh.peak <= 1.01 * best.rigid_floor);
@@ -67,17 +68,18 @@ TEST_CASE("minimum time under tau_max = 1 and 3 N m", "[optimization][minimum-ti
   options.torque_limit = limit;
   options.family.intervals = 32;  // coarser than the default, for the test's time
   const auto result = minimum_time_plan(paper_model(), {0, kFinal}, options);
-  WARN("tau_max = " << limit << " N m: T = " << result.duration << " s, rigid bang-bang "
+  const double residual = simulated_residual(result.best.plan);
+  INFO("tau_max = " << limit << " N m: T = " << result.duration << " s, rigid bang-bang "
                     << result.rigid_time << " s (ratio " << result.duration / result.rigid_time << "), peak "
-                    << result.best.peak << " N m, " << result.lp_solves << " LPs, simulated residual "
-                    << simulated_residual(result.best.plan));
+                    << result.best.peak << " N m, " << result.lp_solves << " LPs, simulated residual " << residual);
+  // 2 sqrt(J theta_f / tau_max) in closed form: a few ulps
   CHECK(result.rigid_time == Approx(2 * std::sqrt(paper_model().total_inertia() * kFinal / limit)).epsilon(1e-14));
   CHECK(result.duration > result.rigid_time);
   CHECK(result.duration < 1.12 * result.rigid_time);
   CHECK(result.best.peak <= limit);
-  CHECK(result.shortest_infeasible >= result.duration * (1 - 1e-3));
+  CHECK(result.shortest_infeasible >= result.duration * (1 - 1e-3));  // the search's bracket on T: 1e-3 relative
   CHECK(result.best.plan.duration() == result.duration);
-  CHECK(simulated_residual(result.best.plan) < 1e-7);
+  CHECK(residual < 1e-7);  // |delta| tail / peak: 1e4 times the CVODE floor at rtol 1e-11
   // Just below the found T the LP's optimum is above tau_max.
   MinimumPeakOptions shorter;
   shorter.family = options.family;

@@ -49,7 +49,7 @@ TEST_CASE("steps family, minimum peak: the dense piecewise-constant LP's optimum
   options.control_rate = 1000;  // 2000 steps
   const MinimumPeakResult best = minimum_peak_plan(paper_model(), move, options);
   const PiecewiseConstantOptimum dense = minimum_peak_piecewise_constant(paper_model(), move, 2000);
-  WARN("steps minimum peak " << best.peak << " N m, dense LP " << dense.peak << " N m, rigid floor "
+  INFO("steps minimum peak " << best.peak << " N m, dense LP " << dense.peak << " N m, rigid floor "
                              << best.rigid_floor << " N m");
   // The same LP in two formulations: equal to CLP's tolerances; the 0.3 % this family must meet is far looser.
   CHECK(best.peak == Approx(dense.peak).epsilon(1e-6));
@@ -74,6 +74,7 @@ TEST_CASE("the dense LP solves where CLP's dual simplex alone called it infeasib
     options.control_rate = 1000;
     const double dense = minimum_peak_piecewise_constant(paper_model(), move, steps).peak;
     INFO(steps << " steps: dense " << dense);
+    // (see above: the LPs' 1e-10 tolerances, measured 1.4e-11)
     CHECK(minimum_peak_plan(paper_model(), move, options).peak == Approx(dense).epsilon(1e-9));
   }
 }
@@ -85,10 +86,11 @@ TEST_CASE("steps family, minimum time under 1 N m: one control period shorter is
   options.torque_family = TorqueFamily::steps;
   options.control_rate = 1000;
   const MinimumTimeResult result = minimum_time_plan(paper_model(), {0, kFinal}, options);
-  WARN("steps minimum time " << result.duration << " s (rigid " << result.rigid_time << " s), " << result.lp_solves
+  INFO("steps minimum time " << result.duration << " s (rigid " << result.rigid_time << " s), " << result.lp_solves
                              << " LPs");
   CHECK(result.best.peak <= 1.0);
   CHECK(result.duration > result.rigid_time);
+  // the steps' count times the period: one rounding
   CHECK(result.best.plan.duration() == Approx(result.duration).epsilon(1e-14));
   // The dense LP one period shorter (an independent formulation) needs more than tau_max: the time is minimal for
   // this controller (a zero torque appended keeps a move rest-to-rest, so no shorter count can do better).
@@ -109,7 +111,9 @@ TEST_CASE("steps family, robust: every mode within V over the whole band", "[opt
     options.robustness = band;
     const MinimumPeakResult best = minimum_peak_plan(paper_model(), {0, kFinal, 2.0}, options);
     const double worst = worst_in_band(best.plan, band.band, best.reference_torque);
-    WARN("robust steps minimum peak " << best.peak << " N m, worst in band " << worst);
+    INFO("robust steps minimum peak " << best.peak << " N m, worst in band " << worst);
+    // test_robust_minimum_time
+    // the bound is active at the LP's polygon vertices: 1e-6 covers the LP's feasibility tolerance, as in
     CHECK(worst <= 0.05 * (1 + 1e-6));
     CHECK(best.residuals[2].percent <= 5 * (1 + 1e-6));  // -5 % and +5 % lie in the band
     CHECK(best.residuals[3].percent <= 5 * (1 + 1e-6));
@@ -124,9 +128,9 @@ TEST_CASE("steps family, robust: every mode within V over the whole band", "[opt
       options.robustness = band;
       const MinimumTimeResult result = minimum_time_plan(paper_model(), {0, kFinal}, options);
       const double worst = worst_in_band(result.best.plan, band.band, 1.0);
-      WARN("robust steps minimum time " << result.duration << " s, worst in band " << worst << ", "
+      INFO("robust steps minimum time " << result.duration << " s, worst in band " << worst << ", "
                                         << result.lp_solves << " LPs");
-      CHECK(worst <= 0.05 * (1 + 1e-6));
+      CHECK(worst <= 0.05 * (1 + 1e-6));  // (the LP's feasibility tolerance, as above)
       CHECK(result.best.peak <= 1.0);
       // Shorter than the smooth family's robust minimum time (1.8197 s, docs/optimization.md).
       CHECK(result.duration < 1.8);
@@ -141,7 +145,7 @@ TEST_CASE("steps family, robust: every mode within V over the whole band", "[opt
       shorter.robustness->fraction = 0;
       shorter.robustness->tolerance = unshaped_bang_bang_tolerance(paper_model(), 1.0, 0.05);
       const MinimumPeakResult one_less = minimum_peak_plan(paper_model(), {0, kFinal, (steps - 1) / rate}, shorter);
-      WARN("robust steps one period shorter: peak " << one_less.peak << " N m");
+      INFO("robust steps one period shorter: peak " << one_less.peak << " N m");
       CHECK(one_less.peak > 1.0);
     }
   }
@@ -212,7 +216,7 @@ TEST_CASE("steps family, torque-rate limit: every step within R h of the last, a
     largest = std::max(largest, std::abs(level - previous));
     previous = level;
   }
-  WARN("rate-limited peak " << limited.peak << " N m (free " << free.peak << " N m), largest step "
+  INFO("rate-limited peak " << limited.peak << " N m (free " << free.peak << " N m), largest step "
                             << largest / h << " N m/s");
   // CLP's feasibility tolerance (1e-7 relative to the normalised levels) is all a step may exceed R h by.
   CHECK(largest <= limit * h * (1 + 1e-6));
@@ -230,6 +234,7 @@ TEST_CASE("steps family, torque-rate limit: every step within R h of the last, a
   }
   PlanSample<double> end = limited.plan.make_sample();
   limited.plan.evaluate(2.0, end);  // the plan's exact state at T (rigid motion in closed form)
+  // the rigid motion in closed form at T, from the sum of 2000 levels: rounding of the sum
   CHECK(end.angle == Approx(kFinal).epsilon(1e-12));
   CHECK(std::abs(end.angle_rate) < 1e-12);
 }

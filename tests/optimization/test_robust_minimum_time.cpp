@@ -77,7 +77,7 @@ TEST_CASE("robust minimum time: residual below 5 % of the unshaped bang-bang's o
   MinimumTimeOptions plain = options;
   plain.robustness.reset();
   const auto fastest = minimum_time_plan(paper_model(), {0, kFinal}, plain);
-  WARN("robust T = " << robust.duration << " s (" << robust.lp_solves << " LPs), non-robust " << fastest.duration
+  INFO("robust T = " << robust.duration << " s (" << robust.lp_solves << " LPs), non-robust " << fastest.duration
                      << " s, rigid " << robust.rigid_time << " s; robust / non-robust "
                      << robust.duration / fastest.duration);
   CHECK(robust.best.peak <= limit);
@@ -115,6 +115,7 @@ TEST_CASE("robust minimum time: a tolerance no move up to the longest T meets is
   using Catch::Matchers::Contains;
   RobustnessBand band;
   band.band = 0.3;
+  // unattainable over a 30 % band: the error must say so
   band.tolerance = unshaped_bang_bang_tolerance(paper_model(), 1.0, 1e-6);
   MinimumTimeOptions options;
   options.family.intervals = 16;

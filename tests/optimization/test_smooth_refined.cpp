@@ -30,7 +30,7 @@ TEST_CASE("refined smooth minimum peak: within 2 % of the piecewise-constant opt
   const RestToRest<double> move{0, kFinal, 2.0};
   const auto smooth = minimum_peak_plan(paper_model(), move);
   const auto optimum = minimum_peak_piecewise_constant(paper_model(), move, 2000);
-  WARN("refined smooth minimum peak " << smooth.peak << " N m (Bernstein bound " << smooth.lp_bound << ", "
+  INFO("refined smooth minimum peak " << smooth.peak << " N m (Bernstein bound " << smooth.lp_bound << ", "
                                       << smooth.lp_solves << " LPs, " << smooth.plan.pieces()
                                       << " pieces), piecewise-constant optimum " << optimum.peak << " N m: +"
                                       << 100 * (smooth.peak / optimum.peak - 1) << " %");
@@ -59,7 +59,7 @@ TEST_CASE("refined smooth minimum time: within 3 % of the steps optimum", "[opti
   steps.control_rate = 1000;
   const auto found = minimum_time_plan(paper_model(), {0, kFinal}, smooth);
   const auto reference = minimum_time_plan(paper_model(), {0, kFinal}, steps);
-  WARN("tau_max = " << limit << " N m: refined smooth T = " << found.duration << " s (" << found.lp_solves
+  INFO("tau_max = " << limit << " N m: refined smooth T = " << found.duration << " s (" << found.lp_solves
                     << " LPs), steps at 1 kHz " << reference.duration << " s: +"
                     << 100 * (found.duration / reference.duration - 1) << " %");
   CHECK(found.duration <= 1.03 * reference.duration);
