@@ -85,6 +85,8 @@ struct OneSample {
 inline OneSample one_sample_by_cvode(const ModalModel<double>& plant, double h, double friction) {
   const int n = plant.modes(), size = 2 + 2 * n;
   simulation::SimulationOptions options;
+  // rtol 1e-13: each one-sample map is applied 4e4 times (40 s at 1 kHz); its error must stay far below the
+  // encoder's 1e-5 rad noise
   options.relative_tolerance = 1e-13;
   options.absolute_tolerance = 1e-18;
   OneSample out{Eigen::MatrixXd(size, size), Eigen::VectorXd(size)};

@@ -81,6 +81,7 @@ Errors errors_of(const IdentifiedModel& id, const ModalModel<double>& truth, boo
 
 /// The accuracy the identification must reach on these records: frequencies 2e-4, J 3e-3, |g| 5e-3, zeta 5e-2.
 void check_required_accuracy(const Errors& e) {
+  // the requirement, relative: what a plan made on the identified model needs to leave the arm near rest (below)
   CHECK(e.frequency < 2e-4);
   CHECK(e.inertia < 3e-3);
   CHECK(e.gain < 5e-3);
@@ -111,7 +112,7 @@ TEST_CASE("the one-sample CVODE map is CVODE restarted at every hold edge") {
     worst = std::max(worst, std::abs(fast.clamped[k] - reference.clamped[k]));
     peak = std::max(peak, std::abs(reference.clamped[k]));
   }
-  WARN("one-sample map vs restarting CVODE over 3 s: max |d theta_c| = " << worst << " rad of " << peak
+  INFO("one-sample map vs restarting CVODE over 3 s: max |d theta_c| = " << worst << " rad of " << peak
                                                                          << "; restarting run " << reference.seconds
                                                                          << " s, map " << fast.seconds << " s");
   // Both integrate at rtol <= 1e-10 (measured ~1e-11 of the peak): 1e-8 of the peak is 1000 x below the
@@ -146,7 +147,7 @@ TEST_CASE("the held responses are the sampled plant's") {
     peak = std::max(peak, std::abs(simulated));
     x = map.transition * x;
   }
-  WARN("held pulse response vs CVODE, 400 samples: worst difference " << worst / peak << " of the peak");
+  INFO("held pulse response vs CVODE, 400 samples: worst difference " << worst / peak << " of the peak");
   CHECK(worst < 1e-9 * peak);  // CVODE's single steps at rtol 1e-13, accumulated over 400 samples
 }
 
@@ -158,7 +159,7 @@ TEST_CASE("the excitation: exact lines, within the limit, no drift") {
   double peak = 0;
   for (double v : e.torque) peak = std::max(peak, std::abs(v));
   CHECK(peak <= 1.0);
-  CHECK(peak == Approx(1.0).epsilon(1e-12));
+  CHECK(peak == Approx(1.0).epsilon(1e-12));  // the excitation is scaled so its peak is the limit: one division
   // Clipping brings Schroeder's 2.09 down (measured 1.57).
   CHECK(e.crest_factor < 1.65);
   // No net impulse and the first moment zero (to rounding): theta returns to 0 at the end of every period.
@@ -167,12 +168,15 @@ TEST_CASE("the excitation: exact lines, within the limit, no drift") {
     sum += e.torque[static_cast<std::size_t>(k)];
     moment += k * e.torque[static_cast<std::size_t>(k)];
   }
+  // a sum of 1e4 values of size <= 1: rounding ~1e4 eps; the moment weighs each by k <= 1e4 (1e-5 of the count, with
+  // room for the sum's rounding growing with k)
   CHECK(std::abs(sum) < 1e-9);
   CHECK(std::abs(moment) < 1e-5 * e.period_samples);
   REQUIRE(e.excursion);
-  WARN("crest factor " << e.crest_factor << ", rms " << e.rms_torque << " N m, excursion max |theta| "
+  INFO("crest factor " << e.crest_factor << ", rms " << e.rms_torque << " N m, excursion max |theta| "
                        << e.excursion->max_angle << " rad, |theta_c| " << e.excursion->max_clamped_angle << " rad, end "
                        << e.excursion->end_angle << " rad");
+  // rad: the plant's theta after whole periods of zero impulse and moment, to CVODE's rtol
   CHECK(std::abs(e.excursion->end_angle) < 1e-9);
   // The simulated plant agrees: theta_c is back at its start after 4 periods (to the modes' ringing).
   CHECK(e.excursion->max_angle < 0.1);
@@ -184,7 +188,7 @@ TEST_CASE("the excitation: exact lines, within the limit, no drift") {
 TEST_CASE("identification of the 10-mode arm from a 40 s experiment") {
   const IdentifiedModel& id = nominal();
   const Errors e = errors_of(id, ten_mode_arm().truncated(3), true);
-  WARN("40 s, 1-80 Hz: " << e.text << " chi2/dof " << id.weighted_residual << ", fitted modes " << id.fitted.size()
+  INFO("40 s, 1-80 Hz: " << e.text << " chi2/dof " << id.weighted_residual << ", fitted modes " << id.fitted.size()
                          << "\n"
                          << all_warnings(id));
   // The requirement, and (second line) what a careful fit reaches here (measured about half of it).
@@ -213,7 +217,7 @@ TEST_CASE("a tip accelerometer gives the tip gains too") {
   options.high_hz = 40;
   const auto id = run_identification(testing::measure(clean_40s(), 1.0), options);
   const Errors e = errors_of(id, ten_mode_arm().truncated(3), true);
-  WARN("tip accelerometer, 1-40 Hz: " << e.text << " chi2/dof " << id.weighted_residual << "\n" << all_warnings(id));
+  INFO("tip accelerometer, 1-40 Hz: " << e.text << " chi2/dof " << id.weighted_residual << "\n" << all_warnings(id));
   // The collocated values to the requirement; the tip gains to the angle sensor's 1e-3 (measured 1.8e-4 at
   // worst); every value within 3 standard uncertainties.
   check_required_accuracy(e);
@@ -239,8 +243,9 @@ TEST_CASE("a plan made with the identified model leaves the true plant at rest")
     const double envelope = 4 * tau_max * plant.input_gains()(i) / (omega * omega);
     worst = std::max(worst, amplitude / envelope);
   }
-  WARN("90 deg in 1 s planned on the identified model: worst planned mode's residual "
+  INFO("90 deg in 1 s planned on the identified model: worst planned mode's residual "
        << worst * 100 << " % of the rigid bang-bang envelope");
+  // of the unshaped envelope: 0.1 %, a residual a thousand times below the rigid bang-bang's
   CHECK(worst < 1e-3);
 }
 
@@ -249,7 +254,7 @@ TEST_CASE("robustness: a short experiment, ten times the noise, friction the mod
     const auto clean = testing::simulate_experiment(ten_mode_arm(), excite(request(10)));
     const auto id = run_identification(testing::measure(clean, 1.0));
     const Errors e = errors_of(id, ten_mode_arm().truncated(3), false);
-    WARN("10 s: " << e.text << " chi2/dof " << id.weighted_residual << "\n" << all_warnings(id));
+    INFO("10 s: " << e.text << " chi2/dof " << id.weighted_residual << "\n" << all_warnings(id));
     check_required_accuracy(e);
     // Measured 3.5 sigma at worst (omega_2): 2.5 s periods leave a start-up transient that each period's own
     // leakage fit removes, which makes the noise estimate slightly optimistic near the resonances.
@@ -262,7 +267,7 @@ TEST_CASE("robustness: a short experiment, ten times the noise, friction the mod
     loud.seed = 7;
     const auto id = run_identification(testing::measure(clean_40s(), 1.0, loud));
     const Errors e = errors_of(id, ten_mode_arm().truncated(3), false);
-    WARN("noise x10: " << e.text << " chi2/dof " << id.weighted_residual << "\n" << all_warnings(id));
+    INFO("noise x10: " << e.text << " chi2/dof " << id.weighted_residual << "\n" << all_warnings(id));
     check_required_accuracy(e);
     CHECK(e.worst_sigmas < 3);
   }
@@ -270,7 +275,7 @@ TEST_CASE("robustness: a short experiment, ten times the noise, friction the mod
     const auto clean = testing::simulate_experiment(ten_mode_arm(), excitation_40s(), 0.02);
     const auto id = run_identification(testing::measure(clean, 1.0));
     const Errors e = errors_of(id, ten_mode_arm().truncated(3), false);
-    WARN("friction: " << e.text << " chi2/dof " << id.weighted_residual << "\n" << all_warnings(id));
+    INFO("friction: " << e.text << " chi2/dof " << id.weighted_residual << "\n" << all_warnings(id));
     // The model lacks the friction: the values stay within the requirement (J measured 1.7e-3 off, 3.9 sigma),
     // the uncertainties no longer cover it.
     check_required_accuracy(e);
@@ -315,7 +320,7 @@ TEST_CASE("a random excitation: the whole record, its leakage fitted") {
   const auto id = run_identification(data);
   REQUIRE(id.estimate == SpectralEstimate::whole_record);
   const Errors e = errors_of(id, ten_mode_arm().truncated(3), false);
-  WARN("random 40 s, whole record: " << e.text << " chi2/dof " << id.weighted_residual << "\n" << all_warnings(id));
+  INFO("random 40 s, whole record: " << e.text << " chi2/dof " << id.weighted_residual << "\n" << all_warnings(id));
   // The requirement of the periodic experiment holds; the uncertainties come from a local noise estimate.
   check_required_accuracy(e);
   CHECK(e.worst_sigmas < 3);
