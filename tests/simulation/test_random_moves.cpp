@@ -121,12 +121,14 @@ Plan<double> plan_case(const Case& c, const ModalModel<double>& model, const Arm
   return plan_state_to_state(model, initial, ArmState<double>::rest(c.final_angle, c.modes), c.duration, options);
 }
 
-// The size of the transfer in joint-angle units, as the planner's own end check measures it (end_check.hpp).
+// The size of the transfer in joint-angle units, each term weighed as the planner's end check weighs states
+// (end_check.hpp): angles, rates times T, deflections through phi_i'(0).
 double transfer_size(const ModalModel<double>& model, const ArmState<double>& initial, double final_angle,
                      double T) {
   double size = std::abs(final_angle - initial.angle) + std::abs(initial.angle_rate) * T;
   for (int i = 0; i < model.modes(); ++i)
-    size += std::abs(model.input_gains()(i)) * (std::abs(initial.deflection(i)) + std::abs(initial.deflection_rate(i)) * T);
+    size += std::abs(model.input_gains()(i)) *
+            (std::abs(initial.deflection(i)) + std::abs(initial.deflection_rate(i)) * T);
   return size;
 }
 
@@ -172,7 +174,7 @@ Outcome run(Case& c) {
     const auto initial = initial_state(c, model);
     const auto plan = plan_case(c, model, initial);
     // An independent integration of eqs. (2)-(3) from the initial state under the plan's torque, to T. The step
-    // limit keeps CVODE from striding over the torque's flat start (4 m n_e + 7 zero derivatives) to T.
+    // limit keeps CVODE from striding over the torque's flat start (its first derivatives zero) straight to T.
     SimulationOptions options;
     options.relative_tolerance = 1e-12;  // 100x tighter than the default: some cases take 1e5 steps
     options.absolute_tolerance = 1e-14;
@@ -182,7 +184,8 @@ Outcome run(Case& c) {
     out.error = std::max(std::abs(end.angle - c.final_angle), std::abs(end.angle_rate) * T);
     for (int i = 0; i < c.modes; ++i) {
       const double gain = std::abs(model.input_gains()(i));
-      out.error = std::max({out.error, gain * std::abs(end.deflection(i)), gain * std::abs(end.deflection_rate(i)) * T});
+      out.error =
+          std::max({out.error, gain * std::abs(end.deflection(i)), gain * std::abs(end.deflection_rate(i)) * T});
     }
     out.transfer = transfer_size(model, initial, c.final_angle, T);
     out.peak = peak_excursion(plan, c.final_angle);
