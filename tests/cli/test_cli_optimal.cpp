@@ -130,6 +130,7 @@ TEST_CASE("plan --profile min-time, robust: the residual within the tolerance at
       worst = std::max(worst, held_residual(levels, h, omega, gain) / envelope);
     }
     INFO("mode " << mode.at("index") << ": worst " << worst << " of its own envelope over +-15 %");
+    // (the 5 % band and the LP's 1e-6, as stated above)
     CHECK(worst <= 0.05 * (1 + 1e-6));
     worst_mode = std::max(worst_mode, worst);
   }

@@ -34,12 +34,14 @@ void check_ends_at_rest(const ModalModel<double>& model, const flexarm::Plan<dou
                         const ArmState<double>& from, double goal) {
   const double move = std::abs(goal - from.angle) + 1e-3;
   const auto reached = plan.response_to_torque(from);
+  // (1e-9 of the move: the bound stated above)
   CHECK(std::abs(reached.angle - goal) <= 1e-9 * move);
   CHECK(std::abs(reached.angle_rate) * plan.duration() <= 1e-9 * move);
   for (int i = 0; i < model.modes(); ++i) {
     const auto end = flexarm::testing::mode_response<double>(
         [&](double t) { return plan.torque(t); }, model.frequencies()(i), model.damping()(i), model.input_gains()(i),
         plan.duration(), from.deflection(i), from.deflection_rate(i), 800);
+    // (the same 1e-9 of the move, by Duhamel's quadrature)
     CHECK(std::abs(model.input_gains()(i) * end.deflection) <= 1e-9 * move);
     CHECK(std::abs(model.input_gains()(i) * end.deflection_rate) * plan.duration() <= 1e-9 * move);
   }

@@ -182,6 +182,7 @@ TEST_CASE("the DCT-I by FFT equals the cosine sums, both ways", "[chebyshev]") {
         sum += j == 0 || j == n ? term / 2 : term;
       }
       const long double expected = 2 * sum / n / (k == n ? 2 : 1);
+      // (the FFT's rounding bound stated above: 1e-14 of sum |.|)
       CHECK(std::abs(coefficients(row, k) - static_cast<double>(expected)) <= 1e-14 * scale);
     }
   }
@@ -196,6 +197,7 @@ TEST_CASE("the DCT-I by FFT equals the cosine sums, both ways", "[chebyshev]") {
     const long double u = -std::cos(pi * m / intervals);
     const long double expected = boost::math::chebyshev_clenshaw_recurrence(wide.data(), wide.size(), u);
   
+    // (the FFT's rounding bound stated above: 1e-14 of sum |c|)
     CHECK(std::abs(on_grid[static_cast<std::size_t>(m)] - static_cast<double>(expected)) <= 1e-14 * c.cwiseAbs().sum());
   }
 }

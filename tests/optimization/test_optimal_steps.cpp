@@ -230,6 +230,7 @@ TEST_CASE("steps family, torque-rate limit: every step within R h of the last, a
   for (int i = 0; i < model.modes(); ++i) {
     const double omega = model.frequencies()(i), gain = model.input_gains()(i);
     const double envelope = 4 * limited.rigid_floor * std::abs(gain) / (omega * omega);
+    // (below 1e-9 of the unshaped envelope, as stated above)
     CHECK(residual_amplitude(rule.spectrum(torque, omega), omega, gain) / envelope < 1e-9);
   }
   PlanSample<double> end = limited.plan.make_sample();

@@ -183,6 +183,7 @@ TEST_CASE("two-link model linearised at a fixed elbow angle: frequencies of a fi
   const Eigen::VectorXd fem = finite_element_frequencies(arm, theta2, 120);
   for (int i = 0; i < 3; ++i) {
     INFO("theta2 = " << theta2 << ", mode " << i + 1 << ": model " << model(i) << ", FEM " << fem(i) << " rad/s");
+    // (the measured 2e-8 agreement, checked to 1e-7 as stated above)
     CHECK(std::abs(model(i) - fem(i)) < 1e-7 * fem(i));
   }
 }

@@ -201,6 +201,7 @@ TEST_CASE("two-link plan in long double: the same move, its end state at rest to
     const auto b = narrow.evaluate(t);
     INFO("t = " << t << " s: tau1, tau2 differ by " << static_cast<double>(a.torque(0)) - b.torque(0) << ", "
                 << static_cast<double>(a.torque(1)) - b.torque(1) << " N m");
+    // (N m: double's planning tolerance and rounding, measured 6e-13, as stated above)
     for (int j = 0; j < 2; ++j) CHECK(std::abs(static_cast<double>(a.torque(j)) - b.torque(j)) < 1e-11);
   }
 }
