@@ -79,6 +79,7 @@ TEST_CASE("the planner compiles and runs for long double and cpp_bin_float_50", 
   const auto plan = flexarm::plan_rest_to_rest(model, flexarm::RestToRest<long double>{0, 1, 2});
   auto sample = plan.make_sample();
   CHECK(plan.evaluate(1.0L, sample) == flexarm::EvalStatus::ok);
+  // the symmetric move is halfway at T / 2, to the pinned angle's swing
   CHECK(std::abs(static_cast<double>(sample.angle) - 0.5) < 0.05);
   const auto wide_plan = flexarm::plan_state_to_state(widen(many_modes().truncated(2)),
                                                       flexarm::ArmState<Wide>::rest(Wide(0), 2),

@@ -62,7 +62,7 @@ TEST_CASE("refined smooth minimum time: within 3 % of the steps optimum", "[opti
   INFO("tau_max = " << limit << " N m: refined smooth T = " << found.duration << " s (" << found.lp_solves
                     << " LPs), steps at 1 kHz " << reference.duration << " s: +"
                     << 100 * (found.duration / reference.duration - 1) << " %");
-  CHECK(found.duration <= 1.03 * reference.duration);
+  CHECK(found.duration <= 1.03 * reference.duration);  // within 3 %: the smooth family's price for a continuous torque
   // The steps optimum quantises T to its periods (1 ms): the smooth one may be shorter by up to one period.
   CHECK(found.duration >= reference.duration - 1e-3);
   CHECK(found.best.peak <= limit);
