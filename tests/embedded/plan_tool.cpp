@@ -54,11 +54,12 @@ int check_log(int modes, const std::string& scalar, const std::string& file) {
                             std::abs(tip - sample.tip_angle) / move});
     ++samples;
   }
+  const bool complete = samples == 2002;
+  if (complete && worst_torque <= tolerance && worst_angle <= tolerance) return 0;  // a passing check prints nothing
   std::printf("%d samples; worst torque error %.3g of the peak, worst angle error %.3g of the move (tolerance %g)\n",
               samples, worst_torque, worst_angle, tolerance);
-  const bool complete = samples == 2002;
   if (!complete) std::printf("expected 2002 samples (0..2 s at 1 kHz, and 2.5 s)\n");
-  return complete && worst_torque <= tolerance && worst_angle <= tolerance ? 0 : 1;
+  return 1;
 }
 
 /// A held-torque plan's ticks as the target read them (level and state at each tick k = 0..N over T): the levels,
@@ -107,12 +108,14 @@ int check_ticks(int modes, double duration, const std::string& file) {
     const double envelope = 4 * peak * std::abs(model.input_gains()(i)) / (omega * omega);
     worst_mode = std::max(worst_mode, std::abs(phasor[static_cast<std::size_t>(i)]) / omega / envelope);
   }
+  // Float levels are rounded to 2^-24 of themselves: over N ticks the rounding leaves at most
+  // N 6e-8 omega h / 4 of the envelope (4.2e-6 for the paper's third mode at 1 kHz); the states are rounded once
+  // (float's 6e-8 of the move, bound 1e-6).
+  if (worst_mode <= 5e-6 && std::abs(angle - move) <= 1e-6 && worst_state <= 1e-6 && ticks[count][0] == 0) return 0;
   std::printf("%zu ticks; residual %.3g of the unshaped envelope, final angle error %.3g rad, worst tick state "
               "error %.3g of the move; torque after the move %g\n",
               count, worst_mode, std::fabs(angle - move), worst_state, ticks[count][0]);
-  // Float levels are rounded to 2^-24 of themselves: over N ticks the rounding leaves at most
-  // N 6e-8 omega h / 4 of the envelope (4.2e-6 for the paper's third mode at 1 kHz); the states are rounded once.
-  return worst_mode <= 5e-6 && std::abs(angle - move) <= 1e-6 && worst_state <= 1e-6 && ticks[count][0] == 0 ? 0 : 1;
+  return 1;
 }
 
 }  // namespace
