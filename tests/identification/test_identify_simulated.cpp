@@ -178,6 +178,7 @@ TEST_CASE("the excitation: exact lines, within the limit, no drift") {
                        << e.excursion->end_angle << " rad");
   // rad: the plant's theta after whole periods of zero impulse and moment, to CVODE's rtol
   CHECK(std::abs(e.excursion->end_angle) < 1e-9);
+  CHECK(e.crest_factor < 2);  // peak / rms, what the torque limit costs in excitation: measured 1.57
   // The simulated plant agrees: theta_c is back at its start after 4 periods (to the modes' ringing).
   CHECK(e.excursion->max_angle < 0.1);
   // Periodic: every period is the first.
@@ -191,6 +192,8 @@ TEST_CASE("identification of the 10-mode arm from a 40 s experiment") {
   INFO("40 s, 1-80 Hz: " << e.text << " chi2/dof " << id.weighted_residual << ", fitted modes " << id.fitted.size()
                          << "\n"
                          << all_warnings(id));
+  CHECK(id.weighted_residual < 2);  // chi2/dof ~ 1 when the noise estimate is right: measured 1.00 to 1.23 here
+  // and in the cases below (friction the model lacks included)
   // The requirement, and (second line) what a careful fit reaches here (measured about half of it).
   check_required_accuracy(e);
   CHECK(e.frequency < 2e-5);
@@ -218,6 +221,7 @@ TEST_CASE("a tip accelerometer gives the tip gains too") {
   const auto id = run_identification(testing::measure(clean_40s(), 1.0), options);
   const Errors e = errors_of(id, ten_mode_arm().truncated(3), true);
   INFO("tip accelerometer, 1-40 Hz: " << e.text << " chi2/dof " << id.weighted_residual << "\n" << all_warnings(id));
+  CHECK(id.weighted_residual < 2);  // chi2/dof, as for the 40 s record
   // The collocated values to the requirement; the tip gains to the angle sensor's 1e-3 (measured 1.8e-4 at
   // worst); every value within 3 standard uncertainties.
   check_required_accuracy(e);
@@ -255,6 +259,7 @@ TEST_CASE("robustness: a short experiment, ten times the noise, friction the mod
     const auto id = run_identification(testing::measure(clean, 1.0));
     const Errors e = errors_of(id, ten_mode_arm().truncated(3), false);
     INFO("10 s: " << e.text << " chi2/dof " << id.weighted_residual << "\n" << all_warnings(id));
+    CHECK(id.weighted_residual < 2);  // chi2/dof, as for the 40 s record
     check_required_accuracy(e);
     // Measured 3.5 sigma at worst (omega_2): 2.5 s periods leave a start-up transient that each period's own
     // leakage fit removes, which makes the noise estimate slightly optimistic near the resonances.
@@ -268,6 +273,7 @@ TEST_CASE("robustness: a short experiment, ten times the noise, friction the mod
     const auto id = run_identification(testing::measure(clean_40s(), 1.0, loud));
     const Errors e = errors_of(id, ten_mode_arm().truncated(3), false);
     INFO("noise x10: " << e.text << " chi2/dof " << id.weighted_residual << "\n" << all_warnings(id));
+    CHECK(id.weighted_residual < 2);  // chi2/dof, as for the 40 s record
     check_required_accuracy(e);
     CHECK(e.worst_sigmas < 3);
   }
@@ -276,6 +282,7 @@ TEST_CASE("robustness: a short experiment, ten times the noise, friction the mod
     const auto id = run_identification(testing::measure(clean, 1.0));
     const Errors e = errors_of(id, ten_mode_arm().truncated(3), false);
     INFO("friction: " << e.text << " chi2/dof " << id.weighted_residual << "\n" << all_warnings(id));
+    CHECK(id.weighted_residual < 2);  // chi2/dof, as for the 40 s record
     // The model lacks the friction: the values stay within the requirement (J measured 1.7e-3 off, 3.9 sigma),
     // the uncertainties no longer cover it.
     check_required_accuracy(e);
@@ -321,6 +328,7 @@ TEST_CASE("a random excitation: the whole record, its leakage fitted") {
   REQUIRE(id.estimate == SpectralEstimate::whole_record);
   const Errors e = errors_of(id, ten_mode_arm().truncated(3), false);
   INFO("random 40 s, whole record: " << e.text << " chi2/dof " << id.weighted_residual << "\n" << all_warnings(id));
+  CHECK(id.weighted_residual < 2);  // chi2/dof, as for the 40 s record
   // The requirement of the periodic experiment holds; the uncertainties come from a local noise estimate.
   check_required_accuracy(e);
   CHECK(e.worst_sigmas < 3);
