@@ -34,12 +34,14 @@ void check_ends_at_rest(const ModalModel<double>& model, const flexarm::Plan<dou
                         const ArmState<double>& from, double goal) {
   const double move = std::abs(goal - from.angle) + 1e-3;
   const auto reached = plan.response_to_torque(from);
+  // (1e-9 of the move: the bound stated above)
   CHECK(std::abs(reached.angle - goal) <= 1e-9 * move);
   CHECK(std::abs(reached.angle_rate) * plan.duration() <= 1e-9 * move);
   for (int i = 0; i < model.modes(); ++i) {
     const auto end = flexarm::testing::mode_response<double>(
         [&](double t) { return plan.torque(t); }, model.frequencies()(i), model.damping()(i), model.input_gains()(i),
         plan.duration(), from.deflection(i), from.deflection_rate(i), 800);
+    // (the same 1e-9 of the move, by Duhamel's quadrature)
     CHECK(std::abs(model.input_gains()(i) * end.deflection) <= 1e-9 * move);
     CHECK(std::abs(model.input_gains()(i) * end.deflection_rate) * plan.duration() <= 1e-9 * move);
   }
@@ -53,7 +55,7 @@ TEST_CASE("replan: from a knocked state to the old goal in the old plan's remain
     INFO("t_now = " << t_now);
     const auto measured = knocked_state(plan, t_now);
     const auto next = flexarm::replan(plan, t_now, measured);
-    CHECK(next.duration() == Approx(2 - t_now).epsilon(1e-15));
+    CHECK(next.duration() == Approx(2 - t_now).epsilon(1e-15));  // the remaining time 2 - t_now, one subtraction
     // It starts at the measurement (the end check's 1e-6 bound is the plan's invariant; measured 1e-13)...
     auto sample = next.make_sample();
     next.evaluate(0.0, sample);
