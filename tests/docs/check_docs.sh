@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The documentation stays honest, cheaply: every relative link in README.md and docs/*.md points to a file that
-# exists (and, with a #anchor, to one of its headings), every repository path a page names in backquotes exists,
+# exists (and, with a #anchor, to one of its headings or <a id> anchors), every repository path a page names in backquotes exists,
 # README.md stays a front page (at most 300 lines) and shows docs/example_plan.cpp verbatim (the test
 # readme_example_plan compiles and runs that file). Usage: check_docs.sh [SOURCE_DIR]
 set -euo pipefail
@@ -15,10 +15,12 @@ fail() {
 # A page without its fenced code blocks and inline code: what a reader sees as prose and tables.
 prose() { awk '/^ *```/ { fence = !fence; next } !fence' "$1" | sed 's/``*[^`]*``*//g'; }
 
-# GitHub's anchor of a heading: lower case, punctuation dropped, each space a dash.
+# GitHub's anchor of a heading: lower case, punctuation dropped, each space a dash; and every <a id="..."> (the
+# rows of docs/benchmarks.md).
 anchors() {
   awk '/^ *```/ { fence = !fence; next } !fence && /^#+ /' "$1" |
     sed -e 's/^#* *//' -e 's/`//g' | tr 'A-Z' 'a-z' | sed -e 's/[^a-z0-9 _-]//g' -e 's/ /-/g'
+  prose "$1" | grep -o '<a id="[^"]*">' | sed -e 's/^<a id="//' -e 's/">$//' || true
 }
 
 lines=$(wc -l < README.md)
