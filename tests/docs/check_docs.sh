@@ -26,6 +26,8 @@ anchors() {
   prose "$1" | grep -o '<a id="[^"]*">' | sed -e 's/^<a id="//' -e 's/">$//' || true
 }
 
+declare -A anchor_cache  # anchors() once a page: docs/benchmarks.md alone is the target of dozens of links
+
 # Words that tell a page's history instead of what is (history lives in commit messages): past tense, "now",
 # "previously", before/now comparisons and targets beside a measurement. Matched in prose only, without link
 # targets and HTML tags; "before" alone stays allowed (a sample before T, measured before the torque acts).
@@ -59,7 +61,8 @@ for page in README.md docs/*.md; do
     [ -n "$file" ] && path="$folder/$file" || path="$page"
     if [ ! -e "$path" ]; then
       fail "$page links to '$target': $path does not exist"
-    elif [ -n "$anchor" ] && ! anchors "$path" | grep -qxF -- "$anchor"; then
+    elif [ -n "$anchor" ] && { [ -n "${anchor_cache[$path]+set}" ] || anchor_cache[$path]=$(anchors "$path"); } &&
+      ! grep -qxF -- "$anchor" <<< "${anchor_cache[$path]}"; then
       fail "$page links to '$target': $path has no heading with that anchor"
     fi
   done < <(prose "$page" | grep -o '](\([^)]*\))' | sed -e 's/^](//' -e 's/)$//' || true)
