@@ -6,7 +6,10 @@ option(FLEXARM_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" 
 option(FLEXARM_BUILD_SIMULATION "Build flexarm::simulation (links SUNDIALS CVODE)" ${PROJECT_IS_TOP_LEVEL})
 option(FLEXARM_BUILD_CLI "Build the flexarm command-line tool (needs the simulation)" ${PROJECT_IS_TOP_LEVEL})
 option(FLEXARM_BUILD_OPTIMIZATION "Build flexarm::optimization (links COIN-OR CLP)" ${PROJECT_IS_TOP_LEVEL})
-option(FLEXARM_BUILD_IDENTIFICATION "Build flexarm::identification (excitation and modal identification)" ${PROJECT_IS_TOP_LEVEL})
+option(FLEXARM_BUILD_PARAMETER_FILE "Build flexarm::parameter_file (the YAML parameter file; links yaml-cpp)"
+  ${PROJECT_IS_TOP_LEVEL})
+option(FLEXARM_BUILD_IDENTIFICATION "Build flexarm::identification (excitation and modal identification; needs the parameter file)"
+  ${PROJECT_IS_TOP_LEVEL})
 option(FLEXARM_BUILD_PYTHON "Build the Python module flexarm (pybind11; skipped when pybind11 or NumPy is missing)"
   ${PROJECT_IS_TOP_LEVEL})
 option(FLEXARM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang; the `fuzz` preset)" OFF)
@@ -62,6 +65,9 @@ endif()
 if(FLEXARM_BUILD_OPTIMIZATION AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/optimization/CMakeLists.txt")
   add_subdirectory(src/optimization)
 endif()
+if(FLEXARM_BUILD_PARAMETER_FILE AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/parameter_file/CMakeLists.txt")
+  add_subdirectory(src/parameter_file)
+endif()
 if(FLEXARM_BUILD_IDENTIFICATION AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/identification/CMakeLists.txt")
   add_subdirectory(src/identification)
 endif()
@@ -71,7 +77,8 @@ endif()
 
 install(TARGETS flexarm EXPORT flexarmTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-  PATTERN "simulation" EXCLUDE PATTERN "optimization" EXCLUDE PATTERN "identification" EXCLUDE)
+  PATTERN "simulation" EXCLUDE PATTERN "optimization" EXCLUDE PATTERN "identification" EXCLUDE
+  PATTERN "parameter_file" EXCLUDE)
 install(EXPORT flexarmTargets NAMESPACE flexarm:: DESTINATION ${FLEXARM_CMAKE_DIR})
 configure_package_config_file(cmake/flexarmConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/flexarmConfig.cmake

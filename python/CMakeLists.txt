@@ -1,7 +1,7 @@
 # The Python module `flexarm` (pybind11): a package python/flexarm/ around the compiled extension `_flexarm`, laid
 # out in <build>/python/flexarm/ so that PYTHONPATH=<build>/python imports it from the build tree. The optional
-# parts (simulation, optimisation, identification, the parameter-file reader of the CLI) are bound only when their
-# targets exist; the module imports without them. See docs/python.md.
+# parts (simulation, optimisation, identification, the parameter file) are bound only when their targets exist; the
+# module imports without them. See docs/python.md.
 
 # An instrumented module cannot load into an uninstrumented interpreter (the sanitizer runtime must come first).
 if(CMAKE_BUILD_TYPE MATCHES "^(Sanitize|Fuzz)$")
@@ -64,11 +64,12 @@ if(TARGET flexarm_optimization)
   flexarm_python_bind(src/optimization.cpp FLEXARM_PYTHON_OPTIMIZATION flexarm_optimization PkgConfig::CLP)
   target_sources(_flexarm PRIVATE src/compare.cpp)
 endif()
-flexarm_python_bind(src/identification.cpp FLEXARM_PYTHON_IDENTIFICATION flexarm_identification)
-if(TARGET flexarm_cli_lib)
+# The identification writes its model's file through flexarm::parameter_file: that archive after its own.
+if(TARGET flexarm_parameter_file)
   find_package(yaml-cpp REQUIRED)
-  flexarm_python_bind(src/parameters.cpp FLEXARM_PYTHON_PARAMETERS flexarm_cli_lib yaml-cpp)
-  target_include_directories(_flexarm PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
+  flexarm_python_bind(src/identification.cpp FLEXARM_PYTHON_IDENTIFICATION flexarm_identification
+    $<TARGET_FILE:flexarm_parameter_file> yaml-cpp)
+  flexarm_python_bind(src/parameters.cpp FLEXARM_PYTHON_PARAMETERS flexarm_parameter_file yaml-cpp)
 endif()
 
 # The pure-Python part of the package beside the extension, copied at build time.

@@ -28,7 +28,7 @@ foreach(source IN LISTS core_tests)
   flexarm_add_test(${source})
 endforeach()
 
-foreach(part simulation optimization identification cli)
+foreach(part simulation optimization parameter_file identification cli)
   if(TARGET flexarm_${part} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -11,7 +11,7 @@ PARTS = {
                      "LpError", "unshaped_bang_bang_tolerance", "reported_frequency_errors",
                      "minimum_peak_piecewise_constant", "MinimumPeakResult", "MinimumTimeResult"],
     "identification": ["excite", "identify", "Excitation", "IdentifiedModel", "IdentificationError"],
-    "parameters": ["load_parameters", "load_model", "ParameterFileError"],
+    "parameters": ["load_parameters", "load_model", "ParameterFileError", "parameter_yaml"],
 }
 
 
@@ -124,3 +124,10 @@ def test_parameter_files(tmp_path):
         flexarm.load_parameters(str(identified))
     with pytest.raises(ValueError):
         flexarm.load_parameters(str(tmp_path / "missing.yaml"))
+    written = tmp_path / "written.yaml"  # the writer's text reads back as the same values
+    written.write_text(flexarm.parameter_yaml(reference))
+    assert flexarm.load_parameters(str(written)).flexural_rigidity == reference.flexural_rigidity
+    written.write_text(flexarm.parameter_yaml(model))
+    # Hz in the file: omega -> f -> omega loses at most a rounding or two.
+    np.testing.assert_allclose(flexarm.load_model(str(written)).frequencies, model.frequencies, rtol=1e-15, atol=0)
+    np.testing.assert_array_equal(flexarm.load_model(str(written)).input_gains, model.input_gains)

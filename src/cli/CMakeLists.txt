@@ -1,6 +1,6 @@
-# The flexarm command-line tool: a small static library (parameters, tables, atomic output, gnuplot, the
-# subcommands, and run_cli(), the whole tool as a function) and the executable `flexarm`, which calls it.
-# Needs flexarm::simulation (and flexarm::identification, for excite and identify).
+# The flexarm command-line tool: a small static library (the arm from its parameter file and flags, tables, atomic
+# output, gnuplot, the subcommands, and run_cli(), the whole tool as a function) and the executable `flexarm`, which
+# calls it. Needs flexarm::simulation, flexarm::parameter_file and flexarm::identification (excite and identify).
 if(NOT TARGET flexarm_simulation)
   message(STATUS "flexarm: the command-line tool needs flexarm::simulation (FLEXARM_BUILD_SIMULATION); not built")
   return()
@@ -11,28 +11,17 @@ if(NOT TARGET flexarm_identification)
 endif()
 
 find_package(CLI11 CONFIG REQUIRED)
-find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)
 
 add_library(flexarm_cli_lib STATIC
   parameters.cpp arm_model.cpp instantiations.cpp table.cpp output.cpp gnuplot.cpp report.cpp plan_sampling.cpp optimal_plan.cpp
   commands.cpp modes.cpp plan.cpp simulate.cpp figures.cpp run_cli.cpp
-  csv_input.cpp identification_flags.cpp excite.cpp identify.cpp identify_report.cpp two_link_file.cpp two_link_command.cpp)
-# Position independent: the Python module (python/) links its parameter-file reader.
-set_target_properties(flexarm_cli_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  csv_input.cpp identification_flags.cpp excite.cpp identify.cpp identify_report.cpp two_link_command.cpp)
 target_include_directories(flexarm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flexarm_cli_lib
-  PUBLIC flexarm::flexarm flexarm::simulation flexarm::identification nlohmann_json::nlohmann_json
+  PUBLIC flexarm::flexarm flexarm::simulation flexarm::parameter_file flexarm::identification
+         nlohmann_json::nlohmann_json
   PRIVATE CLI11::CLI11 flexarm_warnings)
-# yaml-cpp from its archive when FLEXARM_STATIC_DEPENDENCIES (cmake/flexarmStaticArchives.cmake): with SUNDIALS and
-# CLP linked likewise, `flexarm` loads the C++ runtime only and starts about as fast as a hello-world.
-flexarm_static_archives(yaml_archive yaml-cpp)
-if(yaml_archive)
-  target_include_directories(flexarm_cli_lib SYSTEM PRIVATE $<TARGET_PROPERTY:yaml-cpp,INTERFACE_INCLUDE_DIRECTORIES>)
-  target_link_libraries(flexarm_cli_lib PRIVATE ${yaml_archive})
-else()
-  target_link_libraries(flexarm_cli_lib PRIVATE yaml-cpp)
-endif()
 # `compare` only with flexarm::optimization, whose FLEXARM_OPTIMIZATION_HAS_COMPARE puts it in run_cli.cpp's table.
 if(TARGET flexarm_optimization)
   target_sources(flexarm_cli_lib PRIVATE compare_command.cpp)

@@ -15,8 +15,8 @@
 #include "commands.hpp"
 #include "compare_command.hpp"
 #include "identification_commands.hpp"
+#include "parameters.hpp"
 #include "two_link_command.hpp"
-#include "two_link_file.hpp"
 #include "version.hpp"
 
 namespace cli = flexarm::cli;

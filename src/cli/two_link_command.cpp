@@ -12,9 +12,9 @@
 #include "cli_error.hpp"
 #include "gnuplot.hpp"
 #include "output.hpp"
+#include "parameters.hpp"
 #include "plan_sampling.hpp"
 #include "report.hpp"
-#include "two_link_file.hpp"
 #include "units.hpp"
 
 namespace flexarm::cli {

@@ -76,7 +76,7 @@ TEST_CASE("the parameter file: values, lines and origins") {
   CHECK(arm->hub_inertia() == 0);  // optional keys default to 0
 
   ArmInput flagged = input;
-  flagged.set_from_flag("length", {-1});
+  set_from_flag(flagged, "length", {-1});
   try {
     physical_arm(flagged);
     FAIL("no error");

@@ -1,10 +1,8 @@
-// The identified model as a parameter file: the CLI's own reader accepts the text as it is and builds the same
-// modal model from it (values at full precision: the round trip is exact).
+// The identified model as a parameter file: flexarm::parameter_file, the reader of the tool and of Python, accepts
+// the text as it is and builds the same modal model from it (values at full precision: the round trip is exact).
 #include <catch2/catch.hpp>
 #include <flexarm/identification/model_yaml.hpp>
-
-#include "arm_model.hpp"
-#include "parameters.hpp"
+#include <flexarm/parameter_file/arm_model.hpp>
 
 using namespace flexarm;
 using namespace flexarm::identification;
@@ -34,16 +32,16 @@ IdentifiedModel example(bool tip) {
 
 }  // namespace
 
-TEST_CASE("the CLI reads an identified model's YAML as it is") {
+TEST_CASE("the parameter file reads an identified model's YAML as it is") {
   const bool tip = GENERATE(false, true);
   const IdentifiedModel id = example(tip);
   const std::string text = to_parameter_yaml(id, "run.csv");
   INFO(text);
   CHECK_THAT(text, Catch::Contains("# warning: mode 3"));
   CHECK_THAT(text, Catch::Contains("chi^2/dof = 1.1"));
-  const auto input = cli::parse_parameters(text, "identified.yaml");
+  const auto input = parameter_file::parse(text, "identified.yaml");
   REQUIRE(input.identified());
-  const ModalModel<double> read = cli::build_model(input, std::nullopt).modal();
+  const ModalModel<double> read = parameter_file::arm_model(input).modal();
   REQUIRE(read.modes() == 3);
   CHECK(read.total_inertia() == id.model.total_inertia());
   for (int i = 0; i < 3; ++i) {

@@ -3,3 +3,8 @@ project(flexarm_consumer LANGUAGES CXX)
 find_package(flexarm CONFIG REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE flexarm::flexarm)
+# The parameter file, when the package has it: a compiled target with yaml-cpp found by the package's config.
+if(TARGET flexarm::parameter_file)
+  add_executable(consumer_parameter_file parameter_file.cpp)
+  target_link_libraries(consumer_parameter_file PRIVATE flexarm::parameter_file)
+endif()
