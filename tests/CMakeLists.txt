@@ -17,7 +17,7 @@ file(GLOB core_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/test_*.c
 list(FILTER core_tests EXCLUDE REGEX "test_evaluator_realtime\\.cpp$")
 flexarm_add_test_area(NAME test_core SOURCES ${core_tests})
 
-foreach(part simulation optimization identification cli)
+foreach(part simulation optimization parameter_file identification cli)
   if(TARGET flexarm_${part} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()
