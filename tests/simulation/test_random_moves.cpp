@@ -204,7 +204,7 @@ Outcome run(Case& c) {
 }  // namespace
 
 TEST_CASE("random arms, moves, durations and mode counts: a plan at rest at T on CVODE, or a named refusal",
-          "[simulation][random]") {
+          "[simulation][random][slow]") {
   std::mt19937_64 random(kSeed);
   int planned = 0;
   for (int k = 0; k < kCases; ++k) {
