@@ -1,8 +1,10 @@
 find_package(benchmark REQUIRED)
 
-# bench_cli's baseline process (not a benchmark itself).
+# bench_cli's baseline processes (not benchmarks themselves): C++ with its runtime, and plain C.
 add_executable(hello_world hello_world.cpp)
 target_link_libraries(hello_world PRIVATE flexarm_warnings)
+enable_language(C)
+add_executable(hello_world_c hello_world_c.c)
 
 # One program per bench_*.cpp; each compares flexarm's code with a baseline in the same run.
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
@@ -35,7 +37,8 @@ foreach(source IN LISTS bench_sources)
   if(name STREQUAL "bench_cli")  # times the whole flexarm process, against a hello-world and run_cli() in-process
     target_link_libraries(${name} PRIVATE flexarm_cli_lib)
     target_compile_definitions(${name} PRIVATE FLEXARM_CLI_BINARY="$<TARGET_FILE:flexarm_cli>"
-                                               FLEXARM_HELLO_WORLD_BINARY="$<TARGET_FILE:hello_world>")
-    add_dependencies(${name} flexarm_cli hello_world)
+                                               FLEXARM_HELLO_WORLD_BINARY="$<TARGET_FILE:hello_world>"
+                                               FLEXARM_HELLO_WORLD_C_BINARY="$<TARGET_FILE:hello_world_c>")
+    add_dependencies(${name} flexarm_cli hello_world hello_world_c)
   endif()
 endforeach()

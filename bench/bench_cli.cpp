@@ -1,6 +1,8 @@
 // The whole `flexarm plan` process, as a user runs it: start, plan, sample, write the CSV atomically, exit.
-// In the same run: the baselines a process cannot beat, a C++ hello-world (bench/hello_world.cpp) and /bin/true;
-// `flexarm --version` (start-up and argument parsing only); and the work alone, the same command through
+// In the same run: the baselines a process cannot beat, a C hello-world (bench/hello_world_c.c), a C++ one
+// (bench/hello_world.cpp) and /bin/true;
+// `flexarm --version` (start-up only); the plan at 1, 10 and 20 kHz into a file, and at 20 kHz into /dev/null (the
+// CSV formatted and streamed, nothing stored); and the work alone, the same command through
 // run_cli() inside this process. Start-up is the process's time less the in-process one. The processes' own CPU
 // time is the counter child_cpu_ms (the CPU column is this program's).
 // Also the whole `flexarm identify` process on a 40 s, 1 kHz record (the fit of bench_identification.cpp, plus
@@ -22,6 +24,9 @@
 
 #ifndef FLEXARM_CLI_BINARY
 #error "FLEXARM_CLI_BINARY must name the flexarm executable"
+#endif
+#ifndef FLEXARM_HELLO_WORLD_C_BINARY
+#error "FLEXARM_HELLO_WORLD_C_BINARY must name the C hello-world executable"
 #endif
 #ifndef FLEXARM_HELLO_WORLD_BINARY
 #error "FLEXARM_HELLO_WORLD_BINARY must name the hello-world executable"
@@ -79,12 +84,21 @@ std::vector<std::string> plan_arguments(const std::string& program, benchmark::S
 
 void BM_true(benchmark::State& state) { time_process(state, {"/bin/true"}); }
 
+void BM_hello_world_c(benchmark::State& state) { time_process(state, {FLEXARM_HELLO_WORLD_C_BINARY}); }
+
 void BM_hello_world(benchmark::State& state) { time_process(state, {FLEXARM_HELLO_WORLD_BINARY}); }
 
 void BM_flexarm_version(benchmark::State& state) { time_process(state, {FLEXARM_CLI_BINARY, "--version"}); }
 
 void BM_flexarm_plan(benchmark::State& state) {
   time_process(state, plan_arguments(FLEXARM_CLI_BINARY, state));
+  state.counters["rows"] = static_cast<double>(2 * state.range(0) + 1);
+}
+
+/// The plan into /dev/null: written in place, so the figure is planning, sampling and formatting alone.
+void BM_flexarm_plan_dev_null(benchmark::State& state) {
+  const std::string rate = std::to_string(state.range(0));
+  time_process(state, {FLEXARM_CLI_BINARY, "plan", "--rate", rate, "-o", "/dev/null"});
   state.counters["rows"] = static_cast<double>(2 * state.range(0) + 1);
 }
 
@@ -134,8 +148,10 @@ void BM_flexarm_identify(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_true)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_hello_world_c)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_hello_world)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_flexarm_version)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_flexarm_plan)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_flexarm_plan)->Arg(1000)->Arg(10000)->Arg(20000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_flexarm_plan_dev_null)->Arg(20000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_run_cli_plan)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_flexarm_identify)->Unit(benchmark::kMillisecond)->UseRealTime();

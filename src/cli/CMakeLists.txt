@@ -15,7 +15,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)
 
 add_library(flexarm_cli_lib STATIC
-  parameters.cpp arm_model.cpp instantiations.cpp table.cpp output.cpp gnuplot.cpp report.cpp plan_sampling.cpp optimal_plan.cpp
+  parameters.cpp arm_model.cpp instantiations.cpp sink.cpp table.cpp output.cpp gnuplot.cpp report.cpp plan_sampling.cpp optimal_plan.cpp
   commands.cpp modes.cpp plan.cpp simulate.cpp figures.cpp run_cli.cpp
   csv_input.cpp identification_flags.cpp excite.cpp identify.cpp identify_report.cpp two_link_file.cpp two_link_command.cpp)
 # Position independent: the Python module (python/) links its parameter-file reader.
@@ -51,9 +51,11 @@ target_link_libraries(flexarm_cli PRIVATE flexarm_cli_lib flexarm_warnings)
 # but not in the sanitizer and fuzz builds, which keep the runtime their sanitizers are used with. --as-needed drops a
 # shared library that a dependency's CMake file names although its archive resolved everything (Debian's SUNDIALS
 # does); GCC passes it by default, clang does not.
+# Not position independent either: the loader then has a few hundred relocations to apply at start instead of
+# thousands (a third less CPU for `flexarm --version`).
 if(FLEXARM_STATIC_DEPENDENCIES)
   target_link_options(flexarm_cli PRIVATE LINKER:--as-needed
-                      "$<$<NOT:$<CONFIG:Sanitize,Fuzz>>:-static-libstdc++;-static-libgcc>")
+                      "$<$<NOT:$<CONFIG:Sanitize,Fuzz>>:-static-libstdc++;-static-libgcc;-no-pie>")
 endif()
 
 install(TARGETS flexarm_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

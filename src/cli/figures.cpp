@@ -123,8 +123,8 @@ void run_figures(const CommonOptions& common, const std::string& folder) {
   const BeamModes<double>& beam = *model.beam_modes();
   const Plan<double> plan = make_plan(model.modal(), slow);
   const Plan<double> plan_fast = make_plan(model.modal(), fast);
-  const Table main = plan_table(plan, plan_times(slow));
-  const Table quick = plan_table(plan_fast, plan_times(fast));
+  const Table main = plan_table(plan, slow, plan_times(slow));
+  const Table quick = plan_table(plan_fast, fast, plan_times(fast));
   const std::string modes_label = " (n_e = " + std::to_string(n) + ")";
 
   std::vector<FigureData> figures;
@@ -165,7 +165,7 @@ void run_figures(const CommonOptions& common, const std::string& folder) {
     std::vector<Table> runs;
     for (int modes : {1, 3, 5}) {
       const Plan<double> p = make_plan(modes == n ? model.modal() : build_model(input, modes).modal(), slow);
-      runs.push_back(plan_table(p, plan_times(slow)));
+      runs.push_back(plan_table(p, slow, plan_times(slow)));
       torque.columns.push_back("tau_ne" + std::to_string(modes));
       joint.columns.push_back("theta_c_ne" + std::to_string(modes));
     }

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <ostream>
+#include <utility>
 #include <vector>
 
 #include "cli_error.hpp"
@@ -26,6 +27,60 @@ std::string folder_of(const std::string& path) {
 [[noreturn]] void fail(const std::string& path, const std::string& why) {
   throw Failure("cannot write '" + path + "': " + why);
 }
+
+/// Writes all of `content` to the open `descriptor` (the file `path`), through interrupted calls.
+void write_all(int descriptor, const std::string& path, std::string_view content) {
+  const char* data = content.data();
+  std::size_t left = content.size();
+  while (left > 0) {
+    const ssize_t written = ::write(descriptor, data, left);
+    if (written < 0) {
+      if (errno == EINTR) continue;
+      fail(path, std::strerror(errno));
+    }
+    data += written;
+    left -= static_cast<std::size_t>(written);
+  }
+}
+
+/// A special file (/dev/null, a FIFO, a terminal), opened to be written in place.
+class SpecialFile final : public Sink {
+ public:
+  explicit SpecialFile(std::string path) : path_(std::move(path)), descriptor_(::open(path_.c_str(), O_WRONLY)) {
+    if (descriptor_ < 0) fail(path_, std::strerror(errno));
+  }
+  ~SpecialFile() {
+    if (descriptor_ >= 0) ::close(descriptor_);
+  }
+  SpecialFile(const SpecialFile&) = delete;
+  SpecialFile& operator=(const SpecialFile&) = delete;
+  void write(std::string_view content) override { write_all(descriptor_, path_, content); }
+  void close() {
+    const int descriptor = descriptor_;
+    descriptor_ = -1;
+    if (::close(descriptor) != 0) fail(path_, std::strerror(errno));
+  }
+
+ private:
+  std::string path_;
+  int descriptor_;
+};
+
+/// Standard output; the stream's own buffering, checked once flushed.
+class StreamSink final : public Sink {
+ public:
+  explicit StreamSink(std::ostream& stream) : stream_(stream) {}
+  void write(std::string_view content) override {
+    stream_.write(content.data(), static_cast<std::streamsize>(content.size()));
+  }
+  void flush() {
+    stream_.flush();
+    if (!stream_) throw Failure(std::string("cannot write to standard output: ") + std::strerror(errno));
+  }
+
+ private:
+  std::ostream& stream_;
+};
 
 mode_t current_umask() {
   const mode_t mask = ::umask(0);
@@ -74,19 +129,7 @@ AtomicFile::~AtomicFile() {
   if (!committed_ && !temporary_.empty()) ::unlink(temporary_.c_str());
 }
 
-void AtomicFile::write(std::string_view content) {
-  const char* data = content.data();
-  std::size_t left = content.size();
-  while (left > 0) {
-    const ssize_t written = ::write(descriptor_, data, left);
-    if (written < 0) {
-      if (errno == EINTR) continue;
-      fail(destination_, std::strerror(errno));
-    }
-    data += written;
-    left -= static_cast<std::size_t>(written);
-  }
-}
+void AtomicFile::write(std::string_view content) { write_all(descriptor_, destination_, content); }
 
 void AtomicFile::commit() {
   const int descriptor = descriptor_;
@@ -100,49 +143,48 @@ void AtomicFile::commit() {
 
 bool written_in_place(const std::string& path) { return path.empty() || path == "-" || is_special(path); }
 
-void write_output(const std::string& path, std::string_view content, std::ostream& standard_output) {
+void stream_output(const std::string& path, const Producer& produce, std::ostream& standard_output) {
   if (path.empty() || path == "-") {
-    standard_output.write(content.data(), static_cast<std::streamsize>(content.size()));
-    standard_output.flush();
-    if (!standard_output) throw Failure(std::string("cannot write to standard output: ") + std::strerror(errno));
+    StreamSink sink(standard_output);
+    produce(sink);
+    sink.flush();
     return;
   }
   if (is_special(path)) {  // /dev/null, a FIFO, a terminal: written in place, never replaced by a rename
-    const int descriptor = ::open(path.c_str(), O_WRONLY);
-    if (descriptor < 0) fail(path, std::strerror(errno));
-    std::size_t done = 0;
-    while (done < content.size()) {
-      const ssize_t written = ::write(descriptor, content.data() + done, content.size() - done);
-      if (written < 0 && errno == EINTR) continue;
-      if (written < 0) {
-        ::close(descriptor);
-        fail(path, std::strerror(errno));
-      }
-      done += static_cast<std::size_t>(written);
-    }
-    if (::close(descriptor) != 0) fail(path, std::strerror(errno));
+    SpecialFile file(path);
+    produce(file);
+    file.close();
     return;
   }
   AtomicFile file(path);
-  file.write(content);
+  produce(file);
   file.commit();
 }
 
-void write_outputs(const std::string& path, std::string_view content, std::ostream& standard_output,
-                   std::initializer_list<AtomicFile*> side_files) {
+void write_output(const std::string& path, std::string_view content, std::ostream& standard_output) {
+  stream_output(path, [content](Sink& sink) { sink.write(content); }, standard_output);
+}
+
+void stream_outputs(const std::string& path, const Producer& produce, std::ostream& standard_output,
+                    std::initializer_list<AtomicFile*> side_files) {
   const auto commit_side_files = [&side_files] {
     for (AtomicFile* file : side_files)
       if (file) file->commit();
   };
   if (written_in_place(path)) {
     commit_side_files();
-    write_output(path, content, standard_output);
+    stream_output(path, produce, standard_output);
     return;
   }
   AtomicFile file(path);  // the main output complete in its temporary before any side file is committed
-  file.write(content);
+  produce(file);
   commit_side_files();
   file.commit();
+}
+
+void write_outputs(const std::string& path, std::string_view content, std::ostream& standard_output,
+                   std::initializer_list<AtomicFile*> side_files) {
+  stream_outputs(path, [content](Sink& sink) { sink.write(content); }, standard_output, side_files);
 }
 
 }  // namespace flexarm::cli

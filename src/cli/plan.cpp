@@ -1,5 +1,6 @@
 // flexarm plan: the plan sampled at the rate (CSV, or JSON with the summary and the modal data), and its plot.
 #include <cmath>
+#include <optional>
 #include <flexarm/embedded/table_header.hpp>
 #include <nlohmann/json.hpp>
 
@@ -57,21 +58,32 @@ void run_plan(const CommonOptions& common, const PlanOptions& options) {
   OptimalReport optimal;
   const Plan<double> plan = make_plan(model.modal(), options, &optimal);
   if (optimized) report_unplanned(input, plan, optimal);
-  const Table table = plan_table(plan, plan_times(plan.duration(), options.rate));
+  const std::vector<double> times = plan_times(plan.duration(), options.rate);
+  // The table only where the whole of it is needed (a plot, JSON's columns); CSV alone goes out row by row.
+  std::optional<Table> table;
+  if (!common.plot.empty() || format == "json") table = plan_table(plan, options, times);
 
   std::unique_ptr<AtomicFile> plot;
   if (!common.plot.empty())
-    plot = render_svg(plan_figure(table, printf_string("%g deg", options.to_deg - options.from_deg) +
-                                             printf_string(" in %g s", plan.duration()) +
-                                             (optimized ? " (" + options.profile + ", " + optimal.family + ")" : "")),
+    plot = render_svg(plan_figure(*table, printf_string("%g deg", options.to_deg - options.from_deg) +
+                                              printf_string(" in %g s", plan.duration()) +
+                                              (optimized ? " (" + options.profile + ", " + optimal.family + ")" : "")),
                       common.plot);
 
-  std::string content;
+  Producer content;
   if (format == "csv") {
-    content = to_csv(table);
+    content = [&](Sink& sink) {
+      if (table) {
+        write_csv(*table, sink);
+      } else {
+        write_plan_csv(plan, options, times, sink);
+      }
+    };
   } else if (format == "cpp") {
-    content = embedded::plan_table_header(plan, options.export_name.value_or("flexarm_plan"),
-                                          embedded::table_scalar_from_name(options.export_scalar.value_or("float")));
+    const std::string header = embedded::plan_table_header(
+        plan, options.export_name.value_or("flexarm_plan"),
+        embedded::table_scalar_from_name(options.export_scalar.value_or("float")));
+    content = [header](Sink& sink) { sink.write(header); };
   } else {
     nlohmann::json summary = {{"duration", plan.duration()},
                               {"initial_angle", options.from_deg * kDegree},
@@ -79,18 +91,20 @@ void run_plan(const CommonOptions& common, const PlanOptions& options) {
                               {"degree", plan.degree()},
                               {"robust_order", plan.robust_order()},
                               {"rate_hz", options.rate},
-                              {"samples", table.rows()},
+                              {"samples", table->rows()},
                               {"peak_torque", plan.peak_torque()},
                               {"state_to_state", options.from.any() || options.to.any()},
                               {"profile", options.profile}};
     if (optimized) summary["optimal"] = optimal_report_json(optimal);
     nlohmann::json document = {{"command", "plan"}, {"version", FLEXARM_VERSION}, {"arm", arm_json(input)},
                                {"model", model_json(model)}, {"plan", summary},
-                               {"samples", columns_json(table)}};
-    content = dump(document);
+                               {"samples", nullptr}};
+    content = [document = std::move(document), &table](Sink& sink) {
+      write_json_with_table(document, "samples", *table, sink);
+    };
   }
   const bool on_stdout = written_in_place(common.output);
-  write_outputs(common.output, content, *common.out, {plot.get()});
+  stream_outputs(common.output, content, *common.out, {plot.get()});
   // An optimal plan's report goes beside the output (as simulate's): to stderr when the output takes stdout.
   if (optimized && format != "json") {
     if (on_stdout)

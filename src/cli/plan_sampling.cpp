@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include "cli_error.hpp"
@@ -99,32 +100,110 @@ std::vector<std::string> plan_columns(int modes, bool motor) {
   return columns;
 }
 
-Table plan_table(const Plan<double>& plan, const std::vector<double>& times) {
+namespace {
+
+/// True when the plan's torque is exactly 0 at a rest end: y_d's derivatives vanish there through order 2 m n_e + 2,
+/// the highest that the inversion of eq. (13) reads (orders 1..r for the polynomial of degree 2r + 1, 1..r + 2 for
+/// the bang-coast-bang pieces of degree 2r + 3).
+bool torque_vanishes_at_rest(const Plan<double>& plan, const std::string& profile) {
+  const int needed = 2 * plan.robust_order() * plan.model().modes() + 2;
+  if (profile == "polynomial") return (plan.degree() - 1) / 2 >= needed;
+  if (profile == "bang-coast-bang") return (plan.degree() + 1) / 2 >= needed;
+  return false;
+}
+
+}  // namespace
+
+PlanRows::PlanRows(const Plan<double>& plan, const PlanOptions& move)
+    : plan_(plan),
+      columns_(plan_columns(plan.model().modes(), plan.model().has_hub_gains())),
+      motor_(plan.model().has_hub_gains()),  // an elastic joint: theta_m differs from theta_c
+      sample_(plan.make_sample()) {
   const int n = plan.model().modes();
+  const bool state_to_state = move.from.any() || move.to.any();
+  const ArmState<double> initial = state_to_state ? boundary(move.from, move.from_deg, n, "from")
+                                                  : ArmState<double>::rest(move.from_deg * kDegree, n);
+  const ArmState<double> final_state = state_to_state ? boundary(move.to, move.to_deg, n, "to")
+                                                      : ArmState<double>::rest(move.to_deg * kDegree, n);
+  if (plan.held_torque() == nullptr) {  // a held-torque plan's ends are its ticks' closed-form states already
+    start_ = exact_end(0, initial);
+    end_ = exact_end(plan.duration(), final_state);
+  }
+  zero_end_torque_ = !state_to_state && torque_vanishes_at_rest(plan, move.profile);
+}
+
+PlanSample<double> PlanRows::exact_end(double t, const ArmState<double>& state) const {
+  PlanSample<double> sample = plan_.make_sample();
+  plan_.evaluate(t, sample);  // the quantities that are not the state's
+  const bool at_rest = state.angle_rate == 0 && (state.deflection.array() == 0).all() &&
+                       (state.deflection_rate.array() == 0).all();
+  sample.angle = state.angle;
+  sample.angle_rate = state.angle_rate;
+  sample.deflection = state.deflection;
+  sample.deflection_rate = state.deflection_rate;
+  if (at_rest || plan_.robust_order() == 1)  // y_d = theta + c^T delta + gamma theta' + d^T delta' (eq. (14))
+    sample.output = plan_.design().output(state.angle, state.deflection, state.angle_rate, state.deflection_rate);
+  set_clamped_and_tip_angles(plan_.model(), sample);  // eqs. (4), (5)
+  set_motor_angle(plan_.model(), sample);
+  return sample;
+}
+
+void PlanRows::load(const PlanSample<double>& sample, double torque, double* cell) const {
+  *cell++ = sample.time;
+  *cell++ = torque;
+  *cell++ = sample.output;
+  *cell++ = sample.angle;
+  *cell++ = sample.angle_rate;
+  *cell++ = sample.clamped_angle;
+  *cell++ = sample.clamped_angle_rate;
+  if (motor_) {
+    *cell++ = sample.motor_angle;
+    *cell++ = sample.motor_angle_rate;
+  }
+  *cell++ = sample.tip_angle;
+  const Eigen::Index n = sample.deflection.size();
+  for (Eigen::Index i = 0; i < n; ++i) *cell++ = sample.deflection(i);
+  for (Eigen::Index i = 0; i < n; ++i) *cell++ = sample.deflection_rate(i);
+}
+
+void PlanRows::row(double t, double* out) {
+  const bool before = t <= 0 && start_, after = t >= plan_.duration() && end_;
+  if (before || after) {
+    PlanSample<double>& end = before ? *start_ : *end_;
+    end.time = t;
+    const bool inside = t >= 0 && t <= plan_.duration();
+    load(end, zero_end_torque_ || !inside ? 0.0 : plan_.torque(t), out);
+    return;
+  }
+  plan_.evaluate(t, sample_);
+  // The real-time evaluator a controller calls (equal to sample.torque up to rounding).
+  load(sample_, plan_.torque(t), out);
+}
+
+Table plan_table(const Plan<double>& plan, const PlanOptions& move, const std::vector<double>& times) {
+  PlanRows rows(plan, move);
   Table table;
-  const bool motor = plan.model().has_hub_gains();  // an elastic joint: theta_m differs from theta_c
-  table.columns = plan_columns(n, motor);
+  table.columns = rows.columns();
   table.cells.resize(times.size() * table.columns.size());
-  PlanSample<double> sample = plan.make_sample();
   double* cell = table.cells.data();
   for (const double t : times) {
-    plan.evaluate(t, sample);
-    *cell++ = t;
-    *cell++ = plan.torque(t);  // the real-time evaluator a controller calls (equal to sample.torque up to rounding)
-    *cell++ = sample.output;
-    *cell++ = sample.angle;
-    *cell++ = sample.angle_rate;
-    *cell++ = sample.clamped_angle;
-    *cell++ = sample.clamped_angle_rate;
-    if (motor) {
-      *cell++ = sample.motor_angle;
-      *cell++ = sample.motor_angle_rate;
-    }
-    *cell++ = sample.tip_angle;
-    for (int i = 0; i < n; ++i) *cell++ = sample.deflection(i);
-    for (int i = 0; i < n; ++i) *cell++ = sample.deflection_rate(i);
+    rows.row(t, cell);
+    cell += table.columns.size();
   }
   return table;
+}
+
+void write_plan_csv(const Plan<double>& plan, const PlanOptions& move, const std::vector<double>& times, Sink& sink) {
+  PlanRows rows(plan, move);
+  const std::size_t width = rows.columns().size();
+  std::vector<double> row(width);
+  const auto writer = std::make_unique<CsvWriter>(sink);
+  writer->header(rows.columns());
+  for (const double t : times) {
+    rows.row(t, row.data());
+    writer->row(row.data(), width);
+  }
+  writer->finish();
 }
 
 std::vector<double> plan_times(const PlanOptions& options, double extra_time) {

@@ -1,8 +1,11 @@
 #include "report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "flexarm/design_output.hpp"
@@ -109,14 +112,38 @@ nlohmann::json model_json(const ArmModel& model) {
   return {{"total_inertia", model.modal().total_inertia()}, {"modes", modes}};
 }
 
-nlohmann::json columns_json(const Table& table) {
-  nlohmann::json out = nlohmann::json::object();
-  for (std::size_t c = 0; c < table.columns.size(); ++c) {
-    nlohmann::json values = nlohmann::json::array();
-    for (std::size_t r = 0; r < table.rows(); ++r) values.push_back(number(table.at(r, c)));
-    out[table.columns[c]] = std::move(values);
+void write_json_with_table(const nlohmann::json& document, const std::string& key, const Table& table, Sink& sink) {
+  const std::string text = dump(document);
+  const std::string member = "\n  \"" + key + "\": null";  // a top-level member, as dump()'s two-space indent puts it
+  const std::size_t at = text.find(member);
+  if (at == std::string::npos) throw std::logic_error("write_json_with_table: no null member " + key);
+  const std::size_t value = at + member.size() - 4;
+  BufferedWriter out(sink);
+  out.text(std::string_view(text).substr(0, value));
+  // The columns in the order of a JSON object's keys (sorted), each an array of numbers, NaN and infinity as null.
+  std::vector<std::size_t> order(table.columns.size());
+  for (std::size_t c = 0; c < order.size(); ++c) order[c] = c;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return table.columns[a] < table.columns[b]; });
+  out.text(order.empty() ? "{" : "{\n");
+  const std::size_t rows = table.rows();
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    out.text("    \"" + table.columns[order[k]] + "\": ");
+    out.text(rows == 0 ? "[]" : "[\n");
+    for (std::size_t r = 0; r < rows; ++r) {
+      const double v = table.at(r, order[k]);
+      char* p = out.room(64);
+      p = std::copy_n("      ", 6, p);
+      p = std::isfinite(v) ? nlohmann::detail::to_chars(p, p + 56, v) : std::copy_n("null", 4, p);
+      if (r + 1 < rows) *p++ = ',';
+      *p++ = '\n';
+      out.advance(p);
+    }
+    if (rows > 0) out.text("    ]");
+    out.text(k + 1 < order.size() ? ",\n" : "\n  ");
   }
-  return out;
+  out.text("}");
+  out.text(std::string_view(text).substr(value + 4));
+  out.finish();
 }
 
 std::string dump(const nlohmann::json& document) { return document.dump(2) + "\n"; }

@@ -29,8 +29,9 @@ nlohmann::json arm_json(const ArmInput& input);
 /// {"total_inertia": J, "modes": [{index, beta, omega, frequency_hz, input_gain, tip_gain, output_coefficient, damping}]}.
 nlohmann::json model_json(const ArmModel& model);
 
-/// A table as {"column": [values...]}.
-nlohmann::json columns_json(const Table& table);
+/// `document` as dump() spells it, into `sink`, with the member `key` (null in `document`) the table as
+/// {"column": [values...]}: the table's numbers go out as they are formatted, never as one JSON tree or string.
+void write_json_with_table(const nlohmann::json& document, const std::string& key, const Table& table, Sink& sink);
 
 /// JSON text, indented, ending with a newline.
 std::string dump(const nlohmann::json& document);

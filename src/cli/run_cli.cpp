@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <ostream>
 #include <sstream>
+#include <string_view>
 
 #include "run_cli.hpp"
 
@@ -293,6 +294,11 @@ std::string describe(const CLI::ParseError& error, const CLI::App& app) {
 }  // namespace
 
 int cli::run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
+  // Answered before the options are built (most of the start-up): scripts probe the tool with it.
+  if (argc == 2 && std::string_view(argv[1]) == "--version") {
+    out << "flexarm " FLEXARM_VERSION "\n" << std::flush;
+    return 0;
+  }
   CLI::App app{"flexarm " FLEXARM_VERSION ": rest-to-rest torque profiles for a one-link flexible arm\n"
                "(De Luca & Di Giovanni 2001). SI units; angles in degrees on the command line, radians in the output.",
                "flexarm"};

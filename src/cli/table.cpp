@@ -1,6 +1,7 @@
 #include "table.hpp"
 
 #include <charconv>
+#include <memory>
 #include <stdexcept>
 #include <system_error>
 
@@ -37,27 +38,39 @@ std::vector<double> Table::values(const std::string& name) const {
   return out;
 }
 
-std::string to_csv(const Table& table) {
-  std::string out;
-  for (std::size_t c = 0; c < table.columns.size(); ++c) {
-    if (c) out += ',';
-    out += table.columns[c];
+namespace {
+constexpr std::size_t kNumberWidth = 32;  // the longest shortest-round-trip double is 24, "-2.2250738585072014e-308"
+}  // namespace
+
+void CsvWriter::header(const std::vector<std::string>& columns) {
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    if (c) out_.text(",");
+    out_.text(columns[c]);
   }
-  out += '\n';
-  // Written straight into the string's buffer: a double takes at most 24 characters, plus its separator.
-  const std::size_t header = out.size();
-  out.resize(header + table.cells.size() * 25);
-  char* cursor = out.data() + header;
-  char* const end = out.data() + out.size();
+  out_.text("\n");
+}
+
+void CsvWriter::row(const double* values, std::size_t count) {
+  for (std::size_t c = 0; c < count; ++c) {
+    char* at = out_.room(kNumberWidth + 1);
+    at = std::to_chars(at, at + kNumberWidth, values[c]).ptr;
+    *at++ = c + 1 == count ? '\n' : ',';
+    out_.advance(at);
+  }
+}
+
+void write_csv(const Table& table, Sink& sink) {
+  const auto writer = std::make_unique<CsvWriter>(sink);
+  writer->header(table.columns);
   const std::size_t width = table.columns.size();
-  std::size_t column = 0;
-  for (const double value : table.cells) {
-    cursor = std::to_chars(cursor, end, value).ptr;
-    *cursor++ = ++column == width ? '\n' : ',';
-    if (column == width) column = 0;
-  }
-  out.resize(static_cast<std::size_t>(cursor - out.data()));
-  return out;
+  for (std::size_t r = 0; r < table.rows(); ++r) writer->row(table.cells.data() + r * width, width);
+  writer->finish();
+}
+
+std::string to_csv(const Table& table) {
+  StringSink sink;
+  write_csv(table, sink);
+  return std::move(sink.text);
 }
 
 }  // namespace flexarm::cli

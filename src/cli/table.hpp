@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "sink.hpp"
+
 namespace flexarm::cli {
 
 /// Appends `value` in the shortest decimal form that parses back to exactly `value`
@@ -30,6 +32,23 @@ struct Table {
 
 /// True when the table has a column of that name (theta_m appears only behind an elastic joint).
 bool has_column(const Table& table, const std::string& name);
+
+/// CSV rows into a BufferedWriter.
+class CsvWriter {
+ public:
+  explicit CsvWriter(Sink& sink) noexcept : out_(sink) {}
+
+  void header(const std::vector<std::string>& columns);
+  /// One row of `count` numbers, as append_number() spells them.
+  void row(const double* values, std::size_t count);
+  void finish() { out_.finish(); }
+
+ private:
+  BufferedWriter out_;
+};
+
+/// The table as CSV into `sink`.
+void write_csv(const Table& table, Sink& sink);
 
 /// The CSV text of the table.
 std::string to_csv(const Table& table);

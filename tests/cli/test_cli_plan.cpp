@@ -42,7 +42,14 @@ TEST_CASE("plan with no arguments prints the paper's profile, the library's torq
   const auto plan = paper_plan();
   REQUIRE(plan.degree() == 19);
   auto sample = plan.make_sample();
-  for (std::size_t k = 0; k < csv.rows.size(); ++k) {
+  // The end rows are the move's own rest states, printed exactly: the angle asked for, zero everywhere else (the
+  // torque too: degree 19 leaves y_d's derivatives zero at the ends through order 9, beyond the 8 that tau reads).
+  const auto rest_row = [](const std::string& t, const std::string& angle) {
+    return std::vector<std::string>{t, "0", angle, angle, "0", angle, "0", angle, "0", "0", "0", "0", "0", "0"};
+  };
+  CHECK(csv.rows.front() == rest_row("0", "0"));
+  CHECK(csv.rows.back() == rest_row("2", flexarm::cli::format_number(90 * 0.017453292519943295769236907684886)));
+  for (std::size_t k = 1; k + 1 < csv.rows.size(); ++k) {
     const auto& row = csv.rows[k];
     REQUIRE(row.size() == header.size());
     const double t = static_cast<double>(k) / 1000.0;
@@ -57,8 +64,6 @@ TEST_CASE("plan with no arguments prints the paper's profile, the library's torq
                                sample.deflection_rate(2)};
     for (std::size_t c = 0; c < 12; ++c) REQUIRE(std::strtod(row[c + 2].c_str(), nullptr) == expected[c]);
   }
-  // The move ends where it should: 90 deg in radians, at rest.
-  CHECK(std::strtod(csv.rows.back()[5].c_str(), nullptr) == Approx(M_PI / 2).margin(1e-12));
 }
 
 TEST_CASE("modes prints the paper's three frequencies") {
@@ -114,15 +119,16 @@ TEST_CASE("an elastic joint: modes lists psi_R beside phi'(0), the CSVs gain the
   move.duration = 1;
   const auto plan = flexarm::plan_rest_to_rest(model, move);
   auto sample = plan.make_sample();
-  for (std::size_t k = 0; k < csv.rows.size(); k += 50) {
+  // The end rows are the rest states themselves (every angle the one asked for, every rate and deflection 0).
+  CHECK(csv.rows.front()[7] == "0");
+  CHECK(csv.rows.back()[7] == flexarm::cli::format_number(move.final_angle));
+  CHECK(csv.rows.back()[8] == "0");
+  for (std::size_t k = 50; k + 1 < csv.rows.size(); k += 50) {
     plan.evaluate(static_cast<double>(k) / 1000.0, sample);
     CHECK(std::strtod(csv.rows[k][5].c_str(), nullptr) == sample.clamped_angle);
     CHECK(std::strtod(csv.rows[k][7].c_str(), nullptr) == sample.motor_angle);
     CHECK(std::strtod(csv.rows[k][8].c_str(), nullptr) == sample.motor_angle_rate);
   }
-  // Ends at rest: the motor, the hub and the link all at 90 deg (the plan's end check holds 1e-6 of the move).
-  CHECK(std::strtod(csv.rows.back()[7].c_str(), nullptr) == Approx(M_PI / 2).margin(1e-6));
-  CHECK(std::strtod(csv.rows.back()[5].c_str(), nullptr) == Approx(M_PI / 2).margin(1e-6));
 
   // simulate: the same two columns; the rigid joint's CSV keeps its columns.
   const auto simulated = parse_csv(run({"simulate", "--params", params, "--time", "1", "--settle", "0.2"}).out);
@@ -139,7 +145,7 @@ TEST_CASE("an elastic joint: modes lists psi_R beside phi'(0), the CSVs gain the
   CHECK(parse_csv(infinite.out).header[7] == "y_tip");
 }
 
-TEST_CASE("-o writes the same bytes as stdout, atomically, and leaves no temporary file") {
+TEST_CASE("an output file holds the same bytes as stdout, written atomically, no temporary file left") {
   const std::string folder = cli_test::scratch_folder("plan-o");
   const std::string path = folder + "/move.csv";
   const auto to_file = run({"plan", "--to", "45", "--time", "1.5", "-o", path});
@@ -152,7 +158,7 @@ TEST_CASE("-o writes the same bytes as stdout, atomically, and leaves no tempora
   CHECK(std::system(("test $(ls -A " + cli_test::shell_quoted(folder) + " | wc -l) -eq 2").c_str()) == 0);
 }
 
-TEST_CASE("-o /dev/null writes in place: a special file is never replaced by a rename") {
+TEST_CASE("an output to /dev/null is written in place: a special file is never replaced by a rename") {
   const auto result = run({"plan", "-o", "/dev/null"});
   CHECK(result.status == 0);
   struct stat info {};
