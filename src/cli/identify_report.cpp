@@ -136,11 +136,14 @@ std::string identified_json(const IdentifiedModel& id, const std::string& source
 
 Figure response_figure(const IdentifiedModel& id, double rate) {
   const auto& r = id.response;
+  // The key under the magnitude, where no resonance can be; it names the phase's curves too (the same styles).
   Plot magnitude{"theta_c / tau: measured (+- 1 sigma) and fitted", "f [Hz]", "|theta_c / tau| [dB rad/(N m)]", {},
-                 false, "top right", true};
-  Plot phase{"phase", "f [Hz]", "arg [deg]", {}, false, "bottom left", true};
-  Series measured{"measured", r.frequency_hz, {}, "lines", ""}, upper{"+- 1 sigma", r.frequency_hz, {}, "lines", "dt 3"},
-      lower{"", r.frequency_hz, {}, "lines", "dt 3"}, measured_phase = measured;
+                 false, "below", true};
+  Plot phase{"phase", "f [Hz]", "arg [deg]", {}, false, "off", true};
+  // Colours fixed per curve, so that the one key reads for both panels.
+  Series measured{"measured", r.frequency_hz, {}, "lines", "lc 1"},
+      upper{"+- 1 sigma", r.frequency_hz, {}, "lines", "dt 3 lc 2"}, lower{"", r.frequency_hz, {}, "lines", "dt 3 lc 2"},
+      measured_phase = measured;
   for (std::size_t k = 0; k < r.value.size(); ++k) {
     const double size = std::abs(r.value[k]);
     measured.y.push_back(decibels(size));
@@ -149,8 +152,8 @@ Figure response_figure(const IdentifiedModel& id, double rate) {
     measured_phase.y.push_back(phase_deg(r.value[k]));
   }
   const ModalModel<double> all = fitted_model(id);
-  Series fit{"fit: " + std::to_string(id.fitted.size()) + " modes + residual compliance", {}, {}, "lines", "dt 2"};
-  Series written{"model written: " + std::to_string(id.model.modes()) + " modes", {}, {}, "lines", "dt 4"};
+  Series fit{"fit: " + std::to_string(id.fitted.size()) + " modes + residual compliance", {}, {}, "lines", "dt 2 lc 4"};
+  Series written{"model written: " + std::to_string(id.model.modes()) + " modes", {}, {}, "lines", "dt 4 lc 6"};
   Series fit_phase = fit, written_phase = written;
   // A fine logarithmic grid: the resonances are narrower than the measured lines' spacing at low damping.
   const double low = r.frequency_hz.front(), high = r.frequency_hz.back();

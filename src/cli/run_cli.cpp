@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <ostream>
@@ -55,6 +56,22 @@ struct ParameterFlags {
   std::map<std::string, CLI::Option*> options;
 };
 
+/// --plot writes SVG only: a name with another extension (.png, .pdf) would hold a file its name misdescribes.
+CLI::Validator svg_name() {
+  return CLI::Validator(
+      [](const std::string& path) -> std::string {
+        const std::string name = path.substr(path.find_last_of('/') + 1);
+        const auto dot = name.find_last_of('.');
+        if (dot == std::string::npos || dot == 0) return "";
+        std::string extension = name.substr(dot);
+        std::transform(extension.begin(), extension.end(), extension.begin(),
+                       [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        if (extension == ".svg") return "";
+        return "'" + path + "' ends in " + name.substr(dot) + ": the plot is written as SVG only; give a name ending in .svg";
+      },
+      "FILE.svg");
+}
+
 void add_common(CLI::App& app, cli::CommonOptions& common, ParameterFlags& flags, const char* format_help) {
   app.add_option("--params", common.params_file, "YAML parameter file (default: the paper's arm, data/paper_arm.yaml)")
       ->type_name("FILE");
@@ -71,7 +88,8 @@ void add_common(CLI::App& app, cli::CommonOptions& common, ParameterFlags& flags
       ->check(CLI::Range(1, 64))->type_name("N");
   app.add_option("--format", common.format, format_help)->type_name("FORMAT");
   app.add_option("-o,--output", common.output, "output file, written atomically (default: standard output)")->type_name("FILE");
-  app.add_option("--plot", common.plot, "also draw an SVG plot with gnuplot")->type_name("FILE.svg");
+  app.add_option("--plot", common.plot, "also draw an SVG plot with gnuplot (a name ending in .svg, or none)")
+      ->check(svg_name())->type_name("FILE.svg");
 }
 
 void add_plan_options(CLI::App& app, cli::PlanOptions& plan) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 #include "flexarm/error.hpp"
@@ -12,6 +13,13 @@ namespace {
 using flexarm::detail::format_value;
 
 constexpr double kTwoPi = 2 * M_PI;
+
+/// A relative uncertainty to 3 significant digits: what a warning needs to be read.
+std::string relative(double sigma, double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", sigma / value);
+  return text;
+}
 
 std::string hz(double omega) { return format_value(std::round(omega / kTwoPi * 1e4) / 1e4) + " Hz"; }
 
@@ -251,9 +259,9 @@ IdentifiedModel assemble(const LineSpectrum& s, const ModalFit& fit, const Ident
     if (reported && (m.frequency_sigma / m.frequency > 1e-3 || m.input_gain_sigma / m.input_gain > 0.05 ||
                      m.damping_sigma / m.damping > 0.3))
       warnings.push_back(name + " is poorly excited: relative uncertainties frequency " +
-                         format_value(m.frequency_sigma / m.frequency) + ", gain " +
-                         format_value(m.input_gain_sigma / m.input_gain) + ", damping " +
-                         format_value(m.damping_sigma / m.damping));
+                         relative(m.frequency_sigma, m.frequency) + ", gain " +
+                         relative(m.input_gain_sigma, m.input_gain) + ", damping " +
+                         relative(m.damping_sigma, m.damping));
     if (i + 1 < result.fitted.size() && (result.fitted[i + 1].frequency - m.frequency) / kTwoPi < 2 * s.resolution_hz &&
         (reported || static_cast<int>(i + 1) < asked))
       warnings.push_back("modes " + std::to_string(i + 1) + " and " + std::to_string(i + 2) + " (" + hz(m.frequency) +

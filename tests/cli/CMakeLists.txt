@@ -13,5 +13,5 @@ target_sources(test_cli_errors PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors_op
 # The held-torque outputs read as a controller applies them, beside the optimal plans that make them.
 target_sources(test_cli_optimal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/held_torque_outputs.cpp)
 
-# The plan's end rows and streamed outputs beside the other plan tests.
+# The plan's end rows, streamed outputs and --plot's names beside the other plan tests.
 target_sources(test_cli_plan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/plan_rows_and_streams.cpp)

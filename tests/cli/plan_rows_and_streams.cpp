@@ -1,5 +1,5 @@
 // flexarm plan's rows as a user reads them: the ends of a move print the states it starts and ends in, exactly;
-// a large CSV streamed to a file and to standard output is the same text; --version alone.
+// a large CSV streamed to a file and to standard output is the same text; what --plot refuses; --version alone.
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
@@ -63,6 +63,19 @@ TEST_CASE("a large plan streams the same CSV to a file and to standard output") 
   const auto full = run({"plan", "--rate", "20000", "-o", "/dev/full"});
   CHECK(full.status == 1);
   CHECK_THAT(full.err, Catch::Contains("cannot write '/dev/full'"));
+}
+
+TEST_CASE("plot names: one whose extension is not .svg is refused before any work, and nothing is written") {
+  const std::string folder = cli_test::scratch_folder("plot-name");
+  for (const std::string name : {"g3.png", "g3.PDF", "plot.svg.png"}) {
+    const auto result = run({"plan", "--plot", folder + "/" + name, "-o", folder + "/p.csv"});
+    INFO(result.err);
+    CHECK(result.status == 2);
+    CHECK_THAT(result.err, Catch::Contains("--plot") && Catch::Contains("SVG only") &&
+                               Catch::Contains("give a name ending in .svg"));
+    CHECK(!cli_test::exists(folder + "/" + name));
+    CHECK(!cli_test::exists(folder + "/p.csv"));
+  }
 }
 
 TEST_CASE("the version alone, on its own line") {

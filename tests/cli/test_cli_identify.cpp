@@ -2,7 +2,12 @@
 // 10-mode arm (tests/identification/experiment.hpp) -> `flexarm identify -o arm.yaml` -> `flexarm plan --params
 // arm.yaml`, whose modes must be the true arm's; and the files, reports and plots along the way.
 #include <catch2/catch.hpp>
+#include <cctype>
+#include <cstdlib>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
+#include <string>
 
 #include "experiment_files.hpp"
 
@@ -115,4 +120,51 @@ TEST_CASE("identify: JSON, a tip sensor, the model on stdout and the report on s
   }
   CHECK(document.at("fit").at("estimate") == "periodic");
   CHECK(document.at("fitted_modes").size() >= 3);
+}
+
+TEST_CASE("identify --plot puts the key under the magnitude, clear of the resonance peaks") {
+  // A stand-in gnuplot keeps the script it is sent and writes a placeholder picture where the script says.
+  const std::string script = folder() + "/fit.gp", fake = folder() + "/keep-script.sh";
+  {
+    std::ofstream out(fake);
+    out << "#!/bin/sh\ncat > " << cli_test::shell_quoted(script) << "\n"
+        << "out=$(sed -n \"s/^set output '\\(.*\\)'$/\\1/p\" " << cli_test::shell_quoted(script) << ")\n"
+        << "echo '<svg/>' > \"$out\"\n";
+  }
+  REQUIRE(std::system(("chmod +x " + cli_test::shell_quoted(fake)).c_str()) == 0);
+  const auto result = run({"identify", "--data", experiment(), "-o", folder() + "/keyed.yaml", "--plot",
+                           folder() + "/keyed.svg"},
+                          "FLEXARM_GNUPLOT=" + cli_test::shell_quoted(fake));
+  INFO(result.err);
+  REQUIRE(result.status == 0);
+  const std::string text = cli_test::read_file(script);
+  // The magnitude panel first, its key below the axes; the phase's curves are the same, unkeyed.
+  const auto magnitude = text.find("theta_c / tau: measured"), phase = text.find("set title 'phase'");
+  REQUIRE(magnitude != std::string::npos);
+  REQUIRE(phase != std::string::npos);
+  CHECK(text.find("set key below", magnitude) < phase);
+  CHECK(text.find("unset key", phase) != std::string::npos);
+  CHECK(text.find("set key top right") == std::string::npos);
+}
+
+TEST_CASE("a poorly excited mode's warning gives relative uncertainties to 3 significant digits") {
+  // A band that stops below mode 4 (37 Hz) while 4 modes are asked for: its values are extrapolated, uncertain.
+  const auto result = run({"identify", "--data", experiment(), "--band", "1,30", "--modes", "4", "-o",
+                           folder() + "/narrow.yaml"});
+  INFO(result.out << result.err);
+  REQUIRE(result.status == 0);
+  const std::string text = result.out + result.err;
+  const std::regex poorly("relative uncertainties frequency ([^,]+), gain ([^,]+), damping ([^ \\n]+)");
+  std::smatch match;
+  REQUIRE(std::regex_search(text, match, poorly));
+  for (std::size_t k = 1; k <= 3; ++k) {
+    const std::string number = match[k].str();
+    INFO(number);
+    const std::string mantissa = number.substr(0, number.find('e'));
+    const auto first = mantissa.find_first_of("123456789");
+    REQUIRE(first != std::string::npos);
+    std::size_t digits = 0;
+    for (std::size_t i = first; i < mantissa.size(); ++i) digits += std::isdigit(static_cast<unsigned char>(mantissa[i])) != 0;
+    CHECK(digits <= 3);
+  }
 }
