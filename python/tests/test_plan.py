@@ -15,15 +15,22 @@ def times(duration):
     return np.append(grid, duration)
 
 
+def assert_same(evaluated, printed, name):
+    """The same doubles between the ends; the tool's end rows are the move's own states, which the evaluator gives
+    to its rounding (a few 1e-16 here; 1e-12 bounds it with room)."""
+    np.testing.assert_array_equal(evaluated[1:-1], printed[1:-1], err_msg=name)
+    np.testing.assert_allclose(evaluated[[0, -1]], printed[[0, -1]], rtol=0, atol=1e-12, err_msg=name)
+
+
 def assert_same_as_cli(plan, table):
     n = plan.model.modes
     sample = plan.sample(times(plan.duration))
     for column in ("t", "tau", "y", "theta", "theta_dot", "theta_c", "theta_c_dot", "y_tip"):
-        np.testing.assert_array_equal(sample[column], table[column], err_msg=column)  # exact: the same doubles
+        assert_same(sample[column], table[column], column)
     for i in range(n):
-        np.testing.assert_array_equal(sample["delta"][:, i], table[f"delta_{i + 1}"])
-        np.testing.assert_array_equal(sample["delta_dot"][:, i], table[f"delta_dot_{i + 1}"])
-    np.testing.assert_array_equal(plan.torque(sample["t"]), table["tau"])
+        assert_same(sample["delta"][:, i], table[f"delta_{i + 1}"], f"delta_{i + 1}")
+        assert_same(sample["delta_dot"][:, i], table[f"delta_dot_{i + 1}"], f"delta_dot_{i + 1}")
+    assert_same(plan.torque(sample["t"]), table["tau"], "tau")
 
 
 def test_elastic_joint_equals_the_tool():

@@ -184,11 +184,11 @@ Table plan_table(const Plan<double>& plan, const PlanOptions& move, const std::v
   PlanRows rows(plan, move);
   Table table;
   table.columns = rows.columns();
-  table.cells.resize(times.size() * table.columns.size());
-  double* cell = table.cells.data();
+  table.cells.reserve(times.size() * table.columns.size());  // reserved, not zeroed: every cell is written once
+  std::vector<double> row(table.columns.size());
   for (const double t : times) {
-    rows.row(t, cell);
-    cell += table.columns.size();
+    rows.row(t, row.data());
+    table.cells.insert(table.cells.end(), row.begin(), row.end());
   }
   return table;
 }
