@@ -69,7 +69,7 @@ CLI::Validator svg_name() {
         if (extension == ".svg") return "";
         return "'" + path + "' ends in " + name.substr(dot) + ": the plot is written as SVG only; give a name ending in .svg";
       },
-      "FILE.svg");
+      "");  // no text of its own in --help: the type name says FILE.svg
 }
 
 void add_common(CLI::App& app, cli::CommonOptions& common, ParameterFlags& flags, const char* format_help) {
@@ -88,7 +88,7 @@ void add_common(CLI::App& app, cli::CommonOptions& common, ParameterFlags& flags
       ->check(CLI::Range(1, 64))->type_name("N");
   app.add_option("--format", common.format, format_help)->type_name("FORMAT");
   app.add_option("-o,--output", common.output, "output file, written atomically (default: standard output)")->type_name("FILE");
-  app.add_option("--plot", common.plot, "also draw an SVG plot with gnuplot (a name ending in .svg, or none)")
+  app.add_option("--plot", common.plot, "also draw an SVG plot with gnuplot (a name ending in .svg, or with no extension)")
       ->check(svg_name())->type_name("FILE.svg");
 }
 
