@@ -97,8 +97,8 @@ static void compare_methods_fast(benchmark::State& state) {
 }
 BENCHMARK(compare_methods_fast)->Unit(benchmark::kMillisecond)->Iterations(3);
 
-// Side by side, one run: each problem solved by the smooth-family LPs `compare` used before the steps family
-// ("before"), by the steps family's feasibility-form LP ("now"), and by a dense formulation of the same LP ("dense":
+// Side by side, one run: each problem solved by the smooth family's LPs as `compare` sets them ("smooth"), by the
+// steps family's feasibility-form LP ("steps"), and by a dense formulation of the same LP ("dense":
 // |tau_k| <= p as 2 inequality rows a step, minimise p; the band as rows on its whole grid up front instead of cuts).
 namespace {
 using Complex = std::complex<double>;
@@ -106,7 +106,7 @@ constexpr double kTorqueLimit = 1;  // [N m]
 constexpr double kBand = 0.15, kTolerance = 0.05;
 
 /// The smooth family's options as `compare` sets them (its family, and its band for the robust methods).
-optimization::MinimumTimeOptions before_options(bool robust) {
+optimization::MinimumTimeOptions smooth_options(bool robust) {
   const optimization::CompareOptions compare;
   optimization::MinimumTimeOptions options;
   options.torque_limit = kTorqueLimit;
@@ -121,7 +121,7 @@ optimization::MinimumTimeOptions before_options(bool robust) {
   return options;
 }
 
-optimization::MinimumTimeOptions now_options(double rate, bool robust) {
+optimization::MinimumTimeOptions steps_options(double rate, bool robust) {
   optimization::MinimumTimeOptions options;
   options.torque_limit = kTorqueLimit;
   options.torque_family = optimization::TorqueFamily::steps;
@@ -235,7 +235,7 @@ int dense_fewest_periods(double rate, int& lps) {
 
 /// One problem's implementations.
 enum class Problem { min_peak_2000, min_time_1khz, robust_1khz, robust_200hz };
-enum class Implementation { before, now, dense };
+enum class Implementation { smooth, steps, dense };
 
 void side_by_side(benchmark::State& state, Problem problem, Implementation implementation) {
   const bool robust = problem == Problem::robust_1khz || problem == Problem::robust_200hz;
@@ -249,7 +249,7 @@ void side_by_side(benchmark::State& state, Problem problem, Implementation imple
         lps = 1;
       } else {
         optimization::MinimumPeakOptions options;
-        if (implementation == Implementation::before) {
+        if (implementation == Implementation::smooth) {
           options.family = optimization::CompareOptions{}.family;
         } else {
           options.torque_family = optimization::TorqueFamily::steps;
@@ -272,7 +272,7 @@ void side_by_side(benchmark::State& state, Problem problem, Implementation imple
       peak = optimization::minimum_peak_piecewise_constant(model(3), kAngles.with_duration(T), N).peak;
     } else {
       const auto options =
-          implementation == Implementation::before ? before_options(robust) : now_options(rate, robust);
+          implementation == Implementation::smooth ? smooth_options(robust) : steps_options(rate, robust);
       const auto result = optimization::minimum_time_plan(model(3), kAngles, options);
       T = result.duration;
       peak = result.best.peak;
@@ -290,22 +290,23 @@ void side_by_side(benchmark::State& state, Problem problem, Implementation imple
 [[maybe_unused]] const bool kSideBySide = [] {
   using I = Implementation;
   const std::tuple<const char*, Problem, std::vector<I>> problems[] = {
-      {"min_peak_steps_2000", Problem::min_peak_2000, {I::before, I::now, I::dense}},
-      {"min_time_steps_1kHz", Problem::min_time_1khz, {I::before, I::now, I::dense}},
-      {"robust_min_time_1kHz", Problem::robust_1khz, {I::before, I::now}},
-      {"robust_min_time_200Hz", Problem::robust_200hz, {I::now, I::dense}}};
+      {"min_peak_steps_2000", Problem::min_peak_2000, {I::smooth, I::steps, I::dense}},
+      {"min_time_steps_1kHz", Problem::min_time_1khz, {I::smooth, I::steps, I::dense}},
+      {"robust_min_time_1kHz", Problem::robust_1khz, {I::smooth, I::steps}},
+      {"robust_min_time_200Hz", Problem::robust_200hz, {I::steps, I::dense}}};
   for (const auto& [problem_name, problem, implementations] : problems)
     for (const I implementation : implementations) {
-      const char* implementation_name = implementation == I::before ? "before_smooth"
-                                        : implementation == I::now  ? "now_steps"
-                                                                    : (problem == Problem::robust_200hz ? "dense_one_lp" : "dense");
+      const char* dense_name = problem == Problem::robust_200hz ? "dense_one_lp" : "dense";
+      const char* implementation_name = implementation == I::smooth  ? "smooth_family"
+                                        : implementation == I::steps ? "steps_family"
+                                                                     : dense_name;
       auto* registered = benchmark::RegisterBenchmark(
           (std::string("side_by_side/") + problem_name + "/" + implementation_name).c_str(),
           [problem = problem, implementation](benchmark::State& state) {
             side_by_side(state, problem, implementation);
           });
       registered->Unit(benchmark::kMillisecond);
-      if (implementation != I::now) registered->Iterations(1);  // the slow ones once
+      if (implementation != I::steps) registered->Iterations(1);  // the slow ones once
     }
   return true;
 }();

@@ -6,7 +6,7 @@
   - a whole plan from Python (ModalModel.from_arm + plan_rest_to_rest, the paper's arm, n_e = 3) against the same
     two calls in C++ (bench_modes' flexarm_from_arm/3 + bench_planner's plan_flexarm/3).
   - where the optimisation library is built, a min-peak steps plan (T = 2 s at 1 kHz: 2000 steps, one LP) from
-    Python against the same call in C++ (bench_optimization's steps_minimum_peak).
+    Python against the same call in C++ (bench_optimization's side_by_side/min_peak_steps_2000/steps_family).
 
 Usage: /usr/bin/python3 bench/bench_python.py [BUILD_DIR]   (default build/release; needs its python/ and bench/)
 """
@@ -63,6 +63,6 @@ print(f"{'ModalModel::from_arm + plan_rest_to_rest in C++':58} {cpp_plan * 1e6:8
 if flexarm.features["optimization"]:
     python_steps = best(lambda: flexarm.minimum_peak_plan(model, np.pi / 2, 2.0, family="steps", control_rate=1000),
                         3, repeat=5)
-    cpp_steps = cpp_time("bench_optimization", "steps_minimum_peak")
+    cpp_steps = cpp_time("bench_optimization", "side_by_side/min_peak_steps_2000/steps_family")
     print(f"{'minimum_peak_plan, steps, 1 kHz, T = 2 s, from Python':58} {python_steps * 1e3:8.2f} ms  1")
     print(f"{'minimum_peak_plan, steps, in C++':58} {cpp_steps * 1e3:8.2f} ms  {cpp_steps / python_steps:.2f}")

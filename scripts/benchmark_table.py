@@ -69,8 +69,9 @@ PROGRAMS = [
      "alone of every period of the torque and of θ_c, which any frequency-domain method needs "
      "([identification.md](identification.md))."),
     ("bench_cli", "The command-line tool",
-     "whole processes, start to exit, beside the baselines a process cannot beat (`/bin/true`, the C++ hello-world "
-     "`bench/hello_world.cpp`), and the same `plan` command through `run_cli()` inside the benchmark's process (the "
+     "whole processes, start to exit, beside the baselines a process cannot beat (`/bin/true`, the C and C++ "
+     "hello-worlds `bench/hello_world_c.c` and `bench/hello_world.cpp`), and the same `plan` command through "
+     "`run_cli()` inside the benchmark's process (the "
      "work without the start-up). The CPU column is the benchmark program's own; a process's CPU time (user + "
      "system) is the counter `child_cpu_ms`, the steadier figure on a loaded machine. With "
      "`FLEXARM_STATIC_DEPENDENCIES` ([development.md](development.md#presets-and-options)) the build tree's tool "
@@ -143,8 +144,10 @@ DESCRIPTIONS = [
     (r"BM_identify_40s_random_whole_record", "`identify()`, 40 s of white torque (the whole-record estimate)"),
     (r"BM_baseline_period_ffts", "baseline: the FFTs of the multisine's periods alone"),
     (r"BM_true", "`/bin/true`"),
+    (r"BM_hello_world_c", "a C hello-world (`bench/hello_world_c.c`)"),
     (r"BM_hello_world", "a C++ hello-world"),
     (r"BM_flexarm_version", "`flexarm --version` (start-up and argument parsing)"),
+    (r"BM_flexarm_plan_dev_null/(\d+)", "`flexarm plan -o /dev/null`, 2 s at {0} Hz: written in place, nothing stored"),
     (r"BM_flexarm_plan/(\d+)", "`flexarm plan -o FILE`, 2 s at {0} Hz"),
     (r"BM_run_cli_plan/(\d+)", "the same through `run_cli()` in this process, {0} Hz"),
     (r"BM_flexarm_identify", "`flexarm identify`, a 40 s, 1 kHz record (40000 rows of `t,tau,theta_c`)"),
@@ -156,8 +159,8 @@ PROBLEMS = {
     "robust_min_time_200Hz": "robust minimum time (±15 %, V = 5 %), 200 Hz",
 }
 IMPLEMENTATIONS = {
-    "before_smooth": "the smooth family as `compare` sets it (grid LP, 32 intervals)",
-    "now_steps": "the steps family",
+    "smooth_family": "the smooth family as `compare` sets it (grid LP, 32 intervals)",
+    "steps_family": "the steps family",
     "dense": "the dense LP",
     "dense_one_lp": "the dense LP with the band's whole grid, one LP at the steps family's answer",
 }
