@@ -1,9 +1,13 @@
 /// @file
 /// The arm's state (theta, theta', delta, delta') of eqs. (2)-(3), and what a plan reports at one instant: every
-/// quantity (PlanSample), or the three the joint PD law of eq. (15) reads (ControlReference).
+/// quantity (PlanSample), or the three the joint PD law of eq. (15) reads (ControlReference,
+/// control_reference.hpp).
 #pragma once
 
 #include <Eigen/Core>
+
+#include "flexarm/control_reference.hpp"  // ControlReference, defined freestanding for the plan tables
+#include "flexarm/status.hpp"             // EvalStatus, likewise
 
 namespace flexarm {
 
@@ -47,16 +51,5 @@ struct PlanSample {
   Vector deflection_rate;          ///< delta'
   Vector deflection_acceleration;  ///< delta''
 };
-
-/// What the joint PD law with feedforward (eq. (15)) reads from the plan at each control period.
-template <class Scalar = double>
-struct ControlReference {
-  Scalar torque{0};              ///< tau_d
-  Scalar clamped_angle{0};       ///< theta_c,d
-  Scalar clamped_angle_rate{0};  ///< theta_c,d'
-};
-
-/// What Plan::evaluate() found; outside [0, T] the sample is the boundary state with zero torque.
-enum class EvalStatus { ok, before_start, after_end, not_finite_time };
 
 }  // namespace flexarm

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <flexarm/bang_coast_bang.hpp>
 #include <flexarm/embedded/from_plan.hpp>
+#include <flexarm/embedded/held_torque_table.hpp>
 #include <flexarm/embedded/plan_table.hpp>
 #include <flexarm/flexarm.hpp>
 #include <limits>
@@ -275,4 +276,31 @@ TEST_CASE("a plan that does not fit the table is refused with the capacity named
   CHECK_THROWS_AS(fill_plan_table(paper_plan(), two_modes), flexarm::InvalidInput);
   CHECK_THROWS_WITH(fill_plan_table(paper_plan(), two_modes),
                     Contains("3 modes") && Contains("exactly 2 (its Modes parameter)"));
+}
+
+// A default-constructed table holds no plan, and says so: empty(), at compile time too.
+static_assert(Table<float, 1, 1, 2>{}.empty() && Table<float, 1, 1, 2>{}.duration() == 0.f, "empty by default");
+static_assert(!kTiny.empty(), "a filled table is not empty");
+
+TEST_CASE("an empty table: zero duration, torque and reference, evaluate says empty_table", "[plan_table]") {
+  using flexarm::EvalStatus;
+  static const Table<double, 3, 2, 20> empty{};
+  CHECK(empty.empty());
+  CHECK(empty.duration() == 0);
+  CHECK(empty.torque(0.0) == 0);
+  const auto reference = empty.control_reference(0.0);
+  CHECK((reference.torque == 0 && reference.clamped_angle == 0 && reference.clamped_angle_rate == 0));
+  Table<double, 3, 2, 20>::Sample sample;
+  sample.angle = sample.deflection[2] = 7;  // overwritten
+  for (const double t : {-1.0, 0.0, 1.0, std::numeric_limits<double>::quiet_NaN()}) {
+    CHECK(empty.evaluate(t, sample) == EvalStatus::empty_table);
+    CHECK((sample.torque == 0 && sample.angle == 0 && sample.deflection[2] == 0));
+  }
+  static const flexarm::embedded::HeldTorqueTable<double, 3, 10, 8> held{};
+  CHECK(held.empty());
+  CHECK(held.duration() == 0);
+  CHECK(held.torque(0.0) == 0);
+  CHECK(held.evaluate(0.0, sample) == EvalStatus::empty_table);
+  CHECK(held.evaluate_tick(0, sample) == EvalStatus::empty_table);
+  CHECK((sample.torque == 0 && sample.angle == 0));
 }

@@ -22,7 +22,8 @@
 namespace flexarm::embedded {
 
 /// A held-torque plan of `Modes` modes and at most `Ticks` levels; the free motion in at most `Coefficients` terms.
-/// A trivially copyable aggregate: declare it `inline constexpr` to keep it in flash, or fill it at run time.
+/// A trivially copyable aggregate: declare it `inline constexpr` to keep it in flash, or fill it at run time. Every
+/// member has a default, so a default-constructed table is empty(): zero torque and states, EvalStatus::empty_table.
 template <class Scalar, int Modes, int Ticks, int Coefficients = 16>
 struct HeldTorqueTable {
   static_assert(Modes >= 1 && Ticks >= 1 && Coefficients >= 2, "a held-torque plan has modes, ticks and a series");
@@ -34,26 +35,30 @@ struct HeldTorqueTable {
   /// A tick's state: theta, theta', delta_1..n, delta'_1..n.
   static constexpr std::size_t kStateRows = 2 + 2 * kModes;
 
-  int ticks;               ///< N, levels in use, 1..Ticks
-  int coefficient_count;   ///< terms of each free-motion series, 2..Coefficients
-  bool has_tip_angle;      ///< false: tip_angle and its rate are NaN
-  Scalar period;           ///< h [s]
-  Scalar rate;             ///< 1 / h [1/s]
-  Scalar end_time;         ///< T = N h [s]
-  Scalar peak_torque;      ///< max |level| [N m]
-  Scalar inverse_inertia;  ///< 1 / J, eq. (2)
-  std::array<Scalar, kModes> input_gains;   ///< phi_i'(0), eq. (3)
-  std::array<Scalar, kModes> static_gains;  ///< phi_i'(0) / omega_i^2
-  std::array<Scalar, kModes> stiffness;     ///< omega_i^2
-  std::array<Scalar, kModes> friction;      ///< 2 zeta_i omega_i
-  std::array<Scalar, kModes> hub_gains;     ///< theta_c = theta + sum hub_i delta_i, eq. (4)
-  std::array<Scalar, kModes> tip_gains;     ///< y_t = theta + sum tip_i delta_i, eq. (5)
+  int ticks = 0;               ///< N, levels in use, 1..Ticks; 0: no plan (empty())
+  int coefficient_count = 0;   ///< terms of each free-motion series, 2..Coefficients
+  bool has_tip_angle = false;  ///< false: tip_angle and its rate are NaN
+  Scalar period{0};            ///< h [s]
+  Scalar rate{0};              ///< 1 / h [1/s]
+  Scalar end_time{0};          ///< T = N h [s]
+  Scalar peak_torque{0};       ///< max |level| [N m]
+  Scalar inverse_inertia{0};   ///< 1 / J, eq. (2)
+  std::array<Scalar, kModes> input_gains{};   ///< phi_i'(0), eq. (3)
+  std::array<Scalar, kModes> static_gains{};  ///< phi_i'(0) / omega_i^2
+  std::array<Scalar, kModes> stiffness{};     ///< omega_i^2
+  std::array<Scalar, kModes> friction{};      ///< 2 zeta_i omega_i
+  std::array<Scalar, kModes> hub_gains{};     ///< theta_c = theta + sum hub_i delta_i, eq. (4)
+  std::array<Scalar, kModes> tip_gains{};     ///< y_t = theta + sum tip_i delta_i, eq. (5)
   /// y = w . (theta, theta', delta, delta'): the design output, eq. (6) (eq. (14) damped).
-  std::array<Scalar, kStateRows> output_weights;
+  std::array<Scalar, kStateRows> output_weights{};
   /// Mode i's A then B, each coefficient_count terms of T_k(u), u = 2 s / h - 1 (k = 0: the constant term itself).
-  std::array<Scalar, kModes * 2 * kMaxCoefficients> free_motion;
-  std::array<Scalar, kMaxTicks> levels;                       ///< tau_k [N m]
-  std::array<Scalar, (kMaxTicks + 1) * kStateRows> states;    ///< tick k's state at kStateRows k
+  std::array<Scalar, kModes * 2 * kMaxCoefficients> free_motion{};
+  std::array<Scalar, kMaxTicks> levels{};                     ///< tau_k [N m]
+  std::array<Scalar, (kMaxTicks + 1) * kStateRows> states{};  ///< tick k's state at kStateRows k
+
+  /// True when the table holds no plan (default-constructed, or ticks < 1): duration() is 0, every level and
+  /// state zero, evaluate() and evaluate_tick() give EvalStatus::empty_table.
+  constexpr bool empty() const noexcept { return ticks < 1; }
 
   constexpr Scalar duration() const noexcept { return end_time; }
 
@@ -84,6 +89,7 @@ struct HeldTorqueTable {
 
   /// Every quantity at tick k (clamped to 0..N; after_end from tick N on, before_start below 0).
   EvalStatus evaluate_tick(int k, Sample& out) const noexcept {
+    if (empty()) return empty_sample(Scalar(0), out);
     const EvalStatus status = k < 0 ? EvalStatus::before_start : (k >= ticks ? EvalStatus::after_end : EvalStatus::ok);
     fill(k, Scalar(0), level(k), out);
     out.time = Scalar(k < 0 ? 0 : (k > ticks ? ticks : k)) * period;
@@ -108,6 +114,7 @@ struct HeldTorqueTable {
 
   /// Every quantity at time t into `out`; the same status and boundary behaviour as PlanTable::evaluate.
   EvalStatus evaluate(Scalar t, Sample& out) const noexcept {
+    if (empty()) return empty_sample(t, out);
     EvalStatus status = EvalStatus::ok;
     int k = 0;
     Scalar s = Scalar(0);
@@ -128,6 +135,12 @@ struct HeldTorqueTable {
   }
 
  private:
+  static EvalStatus empty_sample(Scalar t, Sample& out) noexcept {
+    out = Sample{};
+    out.time = t;
+    return EvalStatus::empty_table;
+  }
+
   const Scalar* tick_state(int k) const noexcept {
     const std::size_t tick = static_cast<std::size_t>(k < 0 ? 0 : (k > ticks ? ticks : k));
     return states.data() + tick * kStateRows;

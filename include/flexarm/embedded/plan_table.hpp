@@ -15,18 +15,14 @@
 #include <cstddef>
 #include <limits>
 
+#include "flexarm/control_reference.hpp"
+#include "flexarm/status.hpp"
+
 namespace flexarm::embedded {
 
-/// What evaluate() found (as flexarm::EvalStatus); outside [0, T] the sample is the boundary state, zero torque.
-enum class EvalStatus { ok, before_start, after_end, not_finite_time };
-
-/// What the joint PD law with feedforward (eq. (15)) reads from the plan (as flexarm::ControlReference).
-template <class Scalar>
-struct ControlReference {
-  Scalar torque{0};              ///< tau_d
-  Scalar clamped_angle{0};       ///< theta_c,d
-  Scalar clamped_angle_rate{0};  ///< theta_c,d'
-};
+// The evaluators' vocabulary is flexarm's own (freestanding headers), under the names the firmware uses.
+using flexarm::ControlReference;
+using flexarm::EvalStatus;
 
 /// Everything the plan says at one instant (as flexarm::PlanSample, with fixed-size arrays).
 template <class Scalar, int Modes>
@@ -50,7 +46,8 @@ struct TableSample {
 };
 
 /// A plan of `Modes` modes in at most `Pieces` polynomial pieces of at most `Coefficients` Chebyshev terms each.
-/// A trivially copyable aggregate: declare it `inline constexpr` to keep it in flash, or fill it at run time.
+/// A trivially copyable aggregate: declare it `inline constexpr` to keep it in flash, or fill it at run time. Every
+/// member has a default, so a default-constructed table is empty(): its evaluators give zero (EvalStatus::empty_table).
 ///
 /// Rows (quantities) are grouped by their parity about T/2 on symmetric plans: first the odd ones
 /// (tau, theta_c, y, theta, theta'', y_t, delta_i, delta_i''), then the even ones (theta_c', tau', y', theta', y_t',
@@ -85,22 +82,28 @@ struct PlanTable {
   static constexpr std::size_t kTipAngleRate = kOddRows + 4;
   static constexpr std::size_t kDeflectionRate = kOddRows + 5;
 
-  int pieces;              ///< pieces in use, 1..Pieces
-  int coefficient_count;   ///< degree + 1, 2..Coefficients
-  bool parity_split;       ///< one symmetric undamped piece: odd rows have only odd terms, even rows only even ones
-  bool has_tip_angle;      ///< false: tip_angle and its rate are NaN
-  Scalar peak_torque;      ///< max |tau_d| over [0, T], as the plan found it
-  std::array<Scalar, kMaxPieces + 1> breakpoints;  ///< 0 = t_0 < ... < t_pieces = T [s]
-  std::array<Scalar, kMaxPieces> scales;           ///< 2 / (t_(p+1) - t_p) [1/s]
-  std::array<Scalar, kModes> stiffness;            ///< omega_i^2, for the free motion outside [0, T]
-  std::array<Scalar, kModes> friction;             ///< 2 zeta_i omega_i
-  std::array<Scalar, kMaxPieces * kMaxCoefficients * kRows> coefficients;
+  int pieces = 0;              ///< pieces in use, 1..Pieces; 0: no plan (empty())
+  int coefficient_count = 0;   ///< degree + 1, 2..Coefficients
+  bool parity_split = false;   ///< one symmetric undamped piece: odd rows have only odd terms, even rows only even ones
+  bool has_tip_angle = false;  ///< false: tip_angle and its rate are NaN
+  Scalar peak_torque{0};       ///< max |tau_d| over [0, T], as the plan found it
+  std::array<Scalar, kMaxPieces + 1> breakpoints{};  ///< 0 = t_0 < ... < t_pieces = T [s]
+  std::array<Scalar, kMaxPieces> scales{};           ///< 2 / (t_(p+1) - t_p) [1/s]
+  std::array<Scalar, kModes> stiffness{};            ///< omega_i^2, for the free motion outside [0, T]
+  std::array<Scalar, kModes> friction{};             ///< 2 zeta_i omega_i
+  std::array<Scalar, kMaxPieces * kMaxCoefficients * kRows> coefficients{};
 
-  constexpr Scalar duration() const noexcept { return breakpoints[static_cast<std::size_t>(pieces)]; }
+  /// True when the table holds no plan (default-constructed, or pieces < 1): duration() is 0, torque(t) and
+  /// control_reference(t) are zero, evaluate() gives a zero sample and EvalStatus::empty_table.
+  constexpr bool empty() const noexcept { return pieces < 1; }
 
-  /// tau_d(t); zero outside [0, T] and for a non-finite t.
+  constexpr Scalar duration() const noexcept {
+    return empty() ? Scalar(0) : breakpoints[static_cast<std::size_t>(pieces)];
+  }
+
+  /// tau_d(t); zero outside [0, T], for a non-finite t and on an empty table.
   Scalar torque(Scalar t) const noexcept {
-    if (!(t >= Scalar(0) && t <= duration())) return Scalar(0);
+    if (empty() || !(t >= Scalar(0) && t <= duration())) return Scalar(0);
     std::size_t piece = 0;
     const Scalar u = local_u(t, piece);
     const Scalar* table = piece_table(piece);
@@ -116,8 +119,9 @@ struct PlanTable {
   }
 
   /// tau_d, theta_c,d and theta_c,d' at time t. Outside [0, T] (and for a non-finite t, the start): the boundary
-  /// values with zero torque.
+  /// values with zero torque. Zero on an empty table.
   ControlReference<Scalar> control_reference(Scalar t) const noexcept {
+    if (empty()) return {};
     std::size_t piece = 0;
     Scalar u = Scalar(-1);
     const bool inside = t >= Scalar(0) && t <= duration();
@@ -146,8 +150,14 @@ struct PlanTable {
     return {inside ? torque_value : Scalar(0), angle, rate};
   }
 
-  /// Every quantity at time t into `out`; the same status and boundary behaviour as flexarm::Plan::evaluate.
+  /// Every quantity at time t into `out`; the same status and boundary behaviour as flexarm::Plan::evaluate. On an
+  /// empty table: a zero sample at t, EvalStatus::empty_table.
   EvalStatus evaluate(Scalar t, Sample& out) const noexcept {
+    if (empty()) {
+      out = Sample{};
+      out.time = t;
+      return EvalStatus::empty_table;
+    }
     EvalStatus status = EvalStatus::ok;
     std::size_t piece = 0;
     Scalar u = Scalar(-1);
