@@ -1,5 +1,6 @@
 /// @file
-/// The exception thrown by every planning-time validation, and the helpers that build its message.
+/// The base of every flexarm exception, the two the core throws (InvalidInput, NumericalLimit), and the helpers that
+/// build InvalidInput's message.
 #pragma once
 
 #include <limits>
@@ -9,13 +10,46 @@
 #include <type_traits>
 #include <utility>
 
+#include "flexarm/status.hpp"
+
 namespace flexarm {
 
+/// What every exception of flexarm is, besides its standard family: `catch (const flexarm::Error&)` catches anything
+/// flexarm refused (the core, the simulator, the optimiser, the identification, the tool), and kind() says which kind
+/// of refusal it is, as the non-throwing calls report it (Status, never Status::ok). Error is not itself a
+/// std::exception, so that each exception keeps exactly one: InvalidInput is a std::invalid_argument, the others a
+/// std::runtime_error, and `catch (const std::exception&)` still catches them all.
+class Error {
+ public:
+  virtual ~Error() = default;
+  /// The kind of failure: Status::invalid_input for InvalidInput, Status::numerical_limit for NumericalLimit, ...
+  Status kind() const noexcept { return kind_; }
+  /// The message, as the standard exception's what().
+  virtual const char* what() const noexcept = 0;
+
+ protected:
+  explicit Error(Status kind) noexcept : kind_(kind) {}
+  Error(const Error&) = default;
+  Error& operator=(const Error&) = default;
+
+ private:
+  Status kind_;
+};
+
+/// An Error of kind `kind` in the standard family `Standard` (std::invalid_argument, std::runtime_error, ...): the
+/// base every flexarm exception derives from.
+template <class Standard>
+class StandardError : public Standard, public Error {
+ public:
+  StandardError(Status kind, const std::string& message) : Standard(message), Error(kind) {}
+  const char* what() const noexcept override { return Standard::what(); }
+};
+
 /// Thrown when an input is outside its allowed range; the message names the field, its value and the range.
-class InvalidInput : public std::invalid_argument {
+class InvalidInput : public StandardError<std::invalid_argument> {
  public:
   InvalidInput(std::string field, const std::string& message)
-      : std::invalid_argument(message), field_(std::move(field)) {}
+      : StandardError(Status::invalid_input, message), field_(std::move(field)) {}
 
   /// The name of the offending field, as a user would write it (e.g. "payload_mass").
   const std::string& field() const noexcept { return field_; }
@@ -25,9 +59,9 @@ class InvalidInput : public std::invalid_argument {
 };
 
 /// Thrown when a computation cannot be carried out accurately in the chosen scalar type.
-class NumericalLimit : public std::runtime_error {
+class NumericalLimit : public StandardError<std::runtime_error> {
  public:
-  using std::runtime_error::runtime_error;
+  explicit NumericalLimit(const std::string& message) : StandardError(Status::numerical_limit, message) {}
 };
 
 namespace detail {

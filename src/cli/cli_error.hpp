@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "flexarm/error.hpp"
+
 namespace flexarm::cli {
 
 /// `text` on one line: control characters (a newline in a YAML parser's message, in a quoted key or in an argument)
@@ -36,10 +38,12 @@ inline std::string counted(std::size_t count, const std::string& noun) {
   return std::to_string(count) + " " + noun + (count == 1 ? "" : "s");
 }
 
-/// An error reported as one line on stderr (see one_line()); `exit_status()` is what the process returns.
-class Error : public std::runtime_error {
+/// An error reported as one line on stderr (see one_line()); `exit_status()` is what the process returns. A
+/// flexarm::Error of kind Status::usage_error or Status::command_failure.
+class Error : public StandardError<std::runtime_error> {
  public:
-  Error(const std::string& message, int exit_status) : std::runtime_error(one_line(message)), exit_status_(exit_status) {}
+  Error(const std::string& message, Status kind, int exit_status)
+      : StandardError(kind, one_line(message)), exit_status_(exit_status) {}
   int exit_status() const noexcept { return exit_status_; }
 
  private:
@@ -49,14 +53,14 @@ class Error : public std::runtime_error {
 /// The command line is wrong: an unknown flag, a value of the wrong type or out of range. Exit status 2.
 class UsageError : public Error {
  public:
-  explicit UsageError(const std::string& message) : Error(message, 2) {}
+  explicit UsageError(const std::string& message) : Error(message, Status::usage_error, 2) {}
 };
 
 /// The work failed: a file missing, unreadable or malformed, a value in it out of range, an output
 /// that cannot be written, gnuplot absent. Exit status 1.
 class Failure : public Error {
  public:
-  explicit Failure(const std::string& message) : Error(message, 1) {}
+  explicit Failure(const std::string& message) : Error(message, Status::command_failure, 1) {}
 };
 
 }  // namespace flexarm::cli

@@ -184,7 +184,7 @@ void run_compare(const CommonOptions& common, const CompareCommandOptions& optio
     comparison = opt::compare_methods(model.modal(), angles, compare);
   } catch (const InvalidInput& error) {
     throw UsageError(error.what());
-  } catch (const std::exception& error) {  // InfeasibleLimits, LpError, NumericalLimit
+  } catch (const flexarm::Error& error) {  // InfeasibleLimits, LpError, NumericalLimit
     throw Failure(error.what());
   }
 

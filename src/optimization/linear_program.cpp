@@ -3,7 +3,10 @@
 #include <ClpSimplex.hpp>
 #include <CoinFinite.hpp>
 #include <cmath>
+#include <string>
 #include <vector>
+
+#include "flexarm/error.hpp"
 
 #include "sparse_lp.hpp"
 
@@ -11,11 +14,25 @@ namespace flexarm::optimization {
 
 using internal::clp_bound;
 
+namespace {
+
+/// @throws InvalidInput "program.<field> has 2 values: allowed 3 (one per <per>)" when size != expected.
+void require_size(Eigen::Index size, Eigen::Index expected, const char* field, const char* per) {
+  if (size != expected)
+    detail::throw_size(std::string("program.") + field, size, std::to_string(expected) + " (one per " + per + ")");
+}
+
+}  // namespace
+
 LpSolution solve(const LinearProgram& program) {
   const Eigen::Index columns = program.objective.size(), row_count = program.rows.rows();
-  if (program.lower.size() != columns || program.upper.size() != columns || program.rows.cols() != columns ||
-      program.row_lower.size() != row_count || program.row_upper.size() != row_count)
-    throw std::invalid_argument("linear program: inconsistent sizes");
+  require_size(program.lower.size(), columns, "lower", "column of the objective");
+  require_size(program.upper.size(), columns, "upper", "column of the objective");
+  if (program.rows.cols() != columns)
+    detail::throw_invalid("program.rows.cols()", program.rows.cols(),
+                          std::to_string(columns) + " (one per column of the objective)");
+  require_size(program.row_lower.size(), row_count, "row_lower", "row of rows");
+  require_size(program.row_upper.size(), row_count, "row_upper", "row of rows");
   // Column-major sparse form.
   std::vector<CoinBigIndex> start(static_cast<std::size_t>(columns) + 1, 0);
   std::vector<int> index;

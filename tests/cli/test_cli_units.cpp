@@ -6,9 +6,12 @@
 #include <cstring>
 #include <fstream>
 #include <random>
+#include <stdexcept>
+#include <type_traits>
 
 #include "cli_error.hpp"
 #include "cli_runner.hpp"
+#include "flexarm_error.hpp"
 #include "gnuplot.hpp"
 #include "output.hpp"
 #include "parameters.hpp"
@@ -83,6 +86,14 @@ TEST_CASE("the parameter file: values, lines and origins") {
   } catch (const UsageError& error) {
     CHECK(std::string(error.what()).find("(from --length)") != std::string::npos);
   }
+  // The tool's errors are flexarm::Errors too, of their own kinds (and std::runtime_errors).
+  static_assert(std::is_convertible_v<UsageError*, std::exception*>, "one unambiguous std::exception");
+  CHECK_THAT(flexarm::testing::flexarm_error_message<std::runtime_error>(flexarm::Status::usage_error,
+                                                                         [&] { physical_arm(flagged); }),
+             Catch::Contains("(from --length)"));
+  CHECK_THAT(flexarm::testing::flexarm_error_message<std::runtime_error>(
+                 flexarm::Status::command_failure, [&] { read_parameter_file(path + ".missing"); }),
+             Catch::Contains("cannot read parameter file"));
   const ArmInput fallback = default_arm_input();
   CHECK(fallback.values.at("payload_mass").values.front() == 0.117);
 }

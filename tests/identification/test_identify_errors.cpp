@@ -3,8 +3,11 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <flexarm/identification/identification.hpp>
+#include <stdexcept>
+#include <type_traits>
 
 #include "experiment.hpp"
+#include "flexarm_error.hpp"
 
 using namespace flexarm;
 using namespace flexarm::identification;
@@ -107,6 +110,11 @@ TEST_CASE("identify: a mode the excitation never reached, a fit that does not co
   options = band_1_30();
   options.max_evaluations = 1;
   CHECK_THROWS_AS(identify(d.t, d.torque, d.clamped, options), IdentificationError);
+  // Caught as any flexarm refusal, of its own kind, and still a std::runtime_error.
+  static_assert(std::is_convertible_v<IdentificationError*, std::exception*>, "one unambiguous std::exception");
+  CHECK_THAT(testing::flexarm_error_message<std::runtime_error>(Status::identification_failure,
+                                                                [&] { identify(d.t, d.torque, d.clamped, options); }),
+             Catch::Contains("max_evaluations = 1"));
 }
 
 TEST_CASE("excite: the band, the duration and the limit") {

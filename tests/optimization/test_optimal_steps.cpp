@@ -9,7 +9,10 @@
 #include <flexarm/optimization/linear_program.hpp>
 #include <flexarm/optimization/minimum_peak.hpp>
 #include <flexarm/residual_vibration.hpp>
+#include <stdexcept>
+#include <type_traits>
 
+#include "flexarm_error.hpp"
 #include "paper_model.hpp"
 
 using namespace flexarm;
@@ -232,4 +235,34 @@ TEST_CASE("steps family, torque-rate limit: every step within R h of the last, a
   limited.plan.evaluate(2.0, end);  // the plan's exact state at T (rigid motion in closed form)
   CHECK(end.angle == Approx(kFinal).epsilon(1e-12));
   CHECK(std::abs(end.angle_rate) < 1e-12);
+}
+
+TEST_CASE("the optimiser's errors are flexarm::Errors of their own kind, and runtime_errors",
+          "[optimization][errors]") {
+  using Catch::Matchers::Contains;
+  using flexarm::testing::flexarm_error_message;
+  static_assert(std::is_convertible_v<InfeasibleLimits*, std::exception*>, "one unambiguous std::exception");
+  static_assert(std::is_convertible_v<LpError*, std::exception*>, "one unambiguous std::exception");
+  const RestToRest<double> move{0, kFinal, 2.0};
+  MinimumPeakOptions limited;
+  limited.family.intervals = 24;
+  limited.torque_limit = 0.3;  // below the rigid floor 0.627 N m at T = 2 s
+  CHECK_THAT(flexarm_error_message<std::runtime_error>(Status::infeasible_limits,
+                                                       [&] { minimum_peak_plan(paper_model(), move, limited); }),
+             Contains("torque_limit = 0.3 N m cannot be met"));
+  MinimumPeakOptions spent;
+  spent.torque_family = TorqueFamily::steps;
+  spent.iteration_limit = 5;  // one LP of 2000 columns takes tens of iterations (above)
+  CHECK_THAT(flexarm_error_message<std::runtime_error>(Status::lp_failure,
+                                                       [&] { minimum_peak_plan(paper_model(), move, spent); }),
+             Contains("iteration_limit spent"));
+  // The LP's own input: sizes that disagree name the vector.
+  LinearProgram program;
+  program.objective = Eigen::VectorXd::Ones(2);
+  program.lower = Eigen::VectorXd::Zero(3);
+  program.upper = Eigen::VectorXd::Ones(2);
+  program.rows = Eigen::MatrixXd::Ones(1, 2);
+  program.row_lower = program.row_upper = Eigen::VectorXd::Ones(1);
+  CHECK_THAT(flexarm_error_message<std::invalid_argument>(Status::invalid_input, [&] { solve(program); }),
+             Contains("program.lower has 3 values: allowed 2"));
 }

@@ -5,8 +5,12 @@
 #include <cstdio>
 #include <flexarm/simulation/simulator.hpp>
 #include <limits>
+#include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <unistd.h>
+
+#include "flexarm_error.hpp"
 
 using Catch::Matchers::Contains;
 using flexarm::ArmState;
@@ -173,4 +177,26 @@ TEST_CASE("an integration CVODE cannot complete: SimulationError with CVODE's me
     CHECK_THAT(message, Contains("CVode") && Contains("CV_TOO_MUCH_ACC"));
     CHECK(printed.empty());
   }
+}
+
+TEST_CASE("the simulator's errors are flexarm::Errors of kind simulation_failure, and runtime_errors", "[errors]") {
+  using flexarm::Status;
+  using flexarm::testing::flexarm_error_message;
+  static_assert(std::is_convertible_v<TorqueLawError*, SimulationError*>, "a SimulationError");
+  static_assert(std::is_convertible_v<SimulationError*, std::exception*>, "one unambiguous std::exception");
+  SimulationOptions budget;
+  budget.max_steps = 50;
+  CHECK_THAT(flexarm_error_message<std::runtime_error>(
+                 Status::simulation_failure,
+                 [&] { simulate(plant(), kConstant, {}, uniform_times(0, 10, 1000), budget); }),
+             Contains("CV_TOO_MUCH_WORK"));
+  const TorqueLaw nan_law = [](double, const ArmState<double>&) { return std::nan(""); };
+  CHECK_THAT(flexarm_error_message<std::runtime_error>(Status::simulation_failure,
+                                                       [&] { simulate(plant(), nan_law, {}, {0.0}); }),
+             Contains("torque law returned nan"));
+  SimulationOptions bad;
+  bad.max_steps = 0;
+  CHECK_THAT(flexarm_error_message<std::invalid_argument>(
+                 Status::invalid_input, [&] { simulate(plant(), kConstant, {}, uniform_times(0, 1, 10), bad); }),
+             Contains("max_steps"));
 }

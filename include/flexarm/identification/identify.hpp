@@ -14,14 +14,16 @@
 #include <string>
 #include <vector>
 
+#include "flexarm/error.hpp"
 #include "flexarm/modal_model.hpp"
 
 namespace flexarm::identification {
 
 /// The data could not give a model: the fit did not converge, or fewer modes than asked for were found.
-class IdentificationError : public std::runtime_error {
+class IdentificationError : public StandardError<std::runtime_error> {
  public:
-  using std::runtime_error::runtime_error;
+  explicit IdentificationError(const std::string& message)
+      : StandardError(Status::identification_failure, message) {}
 };
 
 enum class TipSensor {

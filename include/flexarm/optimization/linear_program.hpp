@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "flexarm/error.hpp"
+
 namespace flexarm::optimization {
 
 /// +infinity for an unbounded side.
@@ -32,13 +34,13 @@ struct LpSolution {
 };
 
 /// An LP that CLP could not solve (numerical trouble, iteration limit), or that is unbounded.
-class LpError : public std::runtime_error {
+class LpError : public StandardError<std::runtime_error> {
  public:
-  using std::runtime_error::runtime_error;
+  explicit LpError(const std::string& message) : StandardError(Status::lp_failure, message) {}
 };
 
 /// Solves with CLP's dual simplex (no output). Never throws for an infeasible or failed LP: see status.
-/// @throws std::invalid_argument when the sizes disagree.
+/// @throws flexarm::InvalidInput (a std::invalid_argument) naming the first vector whose size disagrees.
 LpSolution solve(const LinearProgram& program);
 
 }  // namespace flexarm::optimization

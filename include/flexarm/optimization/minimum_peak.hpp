@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "flexarm/error.hpp"
 #include "flexarm/input_shaping.hpp"
 #include "flexarm/modal_model.hpp"
 #include "flexarm/planner.hpp"
@@ -147,10 +148,10 @@ struct MinimumPeakResult {
 };
 
 /// Limits no move of the requested kind can meet.
-class InfeasibleLimits : public std::runtime_error {
+class InfeasibleLimits : public StandardError<std::runtime_error> {
  public:
   InfeasibleLimits(const std::string& message, std::optional<double> smallest_feasible_duration)
-      : std::runtime_error(message), smallest_feasible_duration_(smallest_feasible_duration) {}
+      : StandardError(Status::infeasible_limits, message), smallest_feasible_duration_(smallest_feasible_duration) {}
   /// The smallest duration that meets the limits [s], when it is known.
   std::optional<double> smallest_feasible_duration() const noexcept { return smallest_feasible_duration_; }
 

@@ -5,15 +5,18 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
+
+#include "flexarm/error.hpp"
 
 namespace flexarm::simulation {
 
 /// An integration that could not be carried out: a SUNDIALS call returned a negative flag.
 /// The message says which call failed, at what time, and CVODE's own explanation.
-class SimulationError : public std::runtime_error {
+class SimulationError : public StandardError<std::runtime_error> {
  public:
   SimulationError(std::string function, int flag, const std::string& message)
-      : std::runtime_error(message), function_(std::move(function)), flag_(flag) {}
+      : StandardError(Status::simulation_failure, message), function_(std::move(function)), flag_(flag) {}
 
   /// The SUNDIALS function that failed (e.g. "CVode", "CVodeInit"), or "torque law".
   const std::string& function() const noexcept { return function_; }
