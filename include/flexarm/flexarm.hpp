@@ -38,3 +38,4 @@
 #include "flexarm/torque_steps.hpp"
 #include "flexarm/torque_response.hpp"
 #include "flexarm/try_plan.hpp"
+#include "flexarm/try_result.hpp"

@@ -1,64 +1,24 @@
 /// @file
-/// Planning without exceptions escaping: the planners' validation and numerical guards reported as a status and
-/// the same message, for code bases that do not use exceptions. Planning still allocates (do it off the real-time
-/// path), and the planners throw inside; these functions catch. A translation unit compiled with -fno-exceptions
-/// cannot include the planner at all: plan in one compiled with exceptions and hand over a PlanTable
-/// (flexarm/embedded/plan_table.hpp), whose header is exception-free.
+/// Planning without exceptions escaping: every planner a controller calls, as try_ + its name, reporting the
+/// exception its throwing form raises as a Status with the same message (try_result.hpp): invalid_input with the
+/// field, numerical_limit, and out_of_memory or internal_error for what no flexarm call throws by design. Planning
+/// still allocates (do it off the real-time path), and the planners throw inside; these functions catch. A
+/// translation unit compiled with -fno-exceptions cannot include the planner at all: plan in one compiled with
+/// exceptions and hand over a PlanTable (flexarm/embedded/plan_table.hpp; try_replan_into_table() in
+/// flexarm/embedded/replan_table.hpp), whose header is exception-free.
 #pragma once
 
-#include <exception>
-#include <new>
-#include <optional>
-#include <stdexcept>
-#include <string>
-#include <utility>
-
 #include "flexarm/bang_coast_bang.hpp"
-#include "flexarm/error.hpp"
 #include "flexarm/planner.hpp"
+#include "flexarm/replan.hpp"
+#include "flexarm/status.hpp"
+#include "flexarm/torque_steps.hpp"
+#include "flexarm/try_result.hpp"
 
 namespace flexarm {
 
-/// What a try_plan_* function found: ok, or which exception the planner would have thrown.
-enum class PlanStatus {
-  ok,
-  invalid_input,    ///< InvalidInput: an input outside its range (`field` names it)
-  numerical_limit,  ///< NumericalLimit (or another numerical failure): not computable accurately in this scalar type
-};
-
-template <class Scalar = double, int Modes = Eigen::Dynamic>
-struct PlanResult {
-  PlanStatus status = PlanStatus::ok;
-  std::optional<Plan<Scalar, Modes>> plan;  ///< set exactly when status == ok
-  std::string message;                      ///< the exception's message; empty when ok
-  std::string field;                        ///< for invalid_input, the offending field
-
-  bool ok() const noexcept { return status == PlanStatus::ok; }
-};
-
-namespace detail {
-
-/// Runs `planner` and turns its exceptions into a status. Running out of memory is not reported: the result could
-/// not be built either, so std::terminate ends the program as it would without exceptions.
-template <class Scalar, int Modes, class Planner>
-PlanResult<Scalar, Modes> plan_or_status(Planner&& planner) noexcept {
-  PlanResult<Scalar, Modes> result;
-  try {
-    result.plan.emplace(std::forward<Planner>(planner)());
-  } catch (const InvalidInput& error) {
-    result.status = PlanStatus::invalid_input;
-    result.message = error.what();
-    result.field = error.field();
-  } catch (const std::bad_alloc&) {
-    std::terminate();
-  } catch (const std::exception& error) {  // NumericalLimit, or a numerical failure inside Boost.Math
-    result.status = PlanStatus::numerical_limit;
-    result.message = error.what();
-  }
-  return result;
-}
-
-}  // namespace detail
+/// Status, under the planning calls' name for it.
+using PlanStatus = Status;
 
 /// plan_rest_to_rest() with a status instead of an exception.
 template <class Scalar, int Modes>
@@ -86,6 +46,35 @@ PlanResult<Scalar, Modes> try_plan_bang_coast_bang(const ModalModel<Scalar, Mode
                                                    const BangCoastBangOptions& options = {}) noexcept {
   // cppcheck-suppress throwInNoexceptFunction
   return detail::plan_or_status<Scalar, Modes>([&] { return plan_bang_coast_bang(model, move, options); });
+}
+
+/// plan_torque_steps() from `initial` to `final_state` with a status instead of an exception.
+template <class Scalar, int Modes>
+PlanResult<Scalar, Modes> try_plan_torque_steps(const ModalModel<Scalar, Modes>& model,
+                                                const TorqueSteps<Scalar>& steps,
+                                                const ArmState<Scalar, Modes>& initial,
+                                                const ArmState<Scalar, Modes>& final_state) noexcept {
+  // cppcheck-suppress throwInNoexceptFunction
+  return detail::plan_or_status<Scalar, Modes>([&] { return plan_torque_steps(model, steps, initial, final_state); });
+}
+
+/// plan_torque_steps() at rest from theta_i to theta_f with a status instead of an exception.
+template <class Scalar, int Modes>
+PlanResult<Scalar, Modes> try_plan_torque_steps(const ModalModel<Scalar, Modes>& model,
+                                                const TorqueSteps<Scalar>& steps, const Scalar& initial_angle,
+                                                const Scalar& final_angle) noexcept {
+  return detail::plan_or_status<Scalar, Modes>(
+      // cppcheck-suppress throwInNoexceptFunction
+      [&] { return plan_torque_steps(model, steps, initial_angle, final_angle); });
+}
+
+/// replan() with a status instead of an exception: the plan from the measured state to the goal, or why not.
+template <class Scalar, int Modes>
+PlanResult<Scalar, Modes> try_replan(const Plan<Scalar, Modes>& plan, const Scalar& t_now,
+                                     const ArmState<Scalar, Modes>& measured,
+                                     const ReplanGoal<Scalar, Modes>& goal = {}) noexcept {
+  // cppcheck-suppress throwInNoexceptFunction
+  return detail::plan_or_status<Scalar, Modes>([&] { return replan(plan, t_now, measured, goal); });
 }
 
 }  // namespace flexarm

@@ -6,6 +6,7 @@
 #include "flexarm/embedded/from_plan.hpp"
 #include "flexarm/embedded/plan_table.hpp"
 #include "flexarm/replan.hpp"
+#include "flexarm/try_result.hpp"
 
 namespace flexarm::embedded {
 
@@ -21,6 +22,19 @@ void replan_into_table(const Plan<double, PlanModes>& plan, double t_now, const 
                        PlanTable<Scalar, Modes, Pieces, Coefficients>& table,
                        const ReplanGoal<double, PlanModes>& goal = {}) {
   fill_plan_table(replan(plan, t_now, measured, goal), table);
+}
+
+/// replan_into_table() with a status instead of an exception (try_result.hpp): ok and the table filled, or the
+/// kind, message and field of what replan_into_table() would have thrown, and the table left as it was.
+template <class Scalar, int Modes, int Pieces, int Coefficients, int PlanModes>
+TryResult try_replan_into_table(const Plan<double, PlanModes>& plan, double t_now,
+                                const ArmState<double, PlanModes>& measured,
+                                PlanTable<Scalar, Modes, Pieces, Coefficients>& table,
+                                const ReplanGoal<double, PlanModes>& goal = {}) noexcept {
+  TryResult result;
+  // cppcheck-suppress throwInNoexceptFunction
+  flexarm::detail::report_failure(result, [&] { replan_into_table(plan, t_now, measured, table, goal); });
+  return result;
 }
 
 }  // namespace flexarm::embedded
