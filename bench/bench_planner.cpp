@@ -120,7 +120,7 @@ BENCHMARK(torque_response_flexarm)->Arg(3)->Arg(10)->Arg(20)->Unit(benchmark::kM
 void torque_response_quadrature(benchmark::State& state) {
   const auto& model = model_with(static_cast<int>(state.range(0)));
   const auto plan = flexarm::plan_rest_to_rest(model, flexarm::RestToRest<double>{0, kQuarterTurn, 2.0});
-  const Eigen::VectorXd torque = plan.coefficients().row(0).transpose();  // one piece
+  const Eigen::VectorXd torque = plan.coefficients().row(plan.layout().torque()).transpose();  // one piece
   for (auto _ : state) {
     double sum = 0;
     flexarm::detail::TorqueMoments<double> moments(torque);

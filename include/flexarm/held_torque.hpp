@@ -22,6 +22,7 @@
 #include "flexarm/end_check.hpp"
 #include "flexarm/error.hpp"
 #include "flexarm/modal_model.hpp"
+#include "flexarm/plan_layout.hpp"
 #include "flexarm/profile.hpp"
 #include "flexarm/state_history.hpp"
 #include "flexarm/torque_response.hpp"
@@ -62,18 +63,20 @@ Scalar boundary_slack(const Scalar& duration) noexcept {
 
 /// The state a time s after `at` under the constant torque tau: theta quadratic (eq. (2)); each mode (eq. (3)) its
 /// particular solution phi_i'(0) tau / omega_i^2 plus the free motion of what remains. `at` is (theta, theta',
-/// delta_1..n, delta'_1..n) as a column; `out` any sample or state with angle, angle_rate, deflection(_rate) sized.
+/// delta_1..n, delta'_1..n: ArmStateLayout) as a column; `out` any sample or state with angle, angle_rate, deflection(_rate) sized.
 template <class Scalar, int Modes, class Column, class Out>
 void state_under_constant_torque(const ModalModel<Scalar, Modes>& model, const Column& at, const Scalar& tau,
                                  const Scalar& s, Out& out) noexcept {
-  const int n = model.modes();
+  const ArmStateLayout rows{model.modes()};
   const Scalar J = model.total_inertia();
-  out.angle = at(0) + at(1) * s + tau * s * s / (2 * J);
-  out.angle_rate = at(1) + tau * s / J;
-  for (int i = 0; i < n; ++i) {
+  const Scalar angle = at(rows.angle()), angle_rate = at(rows.angle_rate());
+  out.angle = angle + angle_rate * s + tau * s * s / (2 * J);
+  out.angle_rate = angle_rate + tau * s / J;
+  for (int i = 0; i < rows.modes; ++i) {
     const Scalar omega = model.frequencies()(i);
     const Scalar particular = model.input_gains()(i) * tau / (omega * omega);
-    const auto free = free_motion<Scalar>(omega, model.damping()(i), {at(2 + i) - particular, at(2 + n + i)}, s);
+    const auto free = free_motion<Scalar>(omega, model.damping()(i),
+                                          {at(rows.deflection(i)) - particular, at(rows.deflection_rate(i))}, s);
     out.deflection(i) = particular + free.deflection;
     out.deflection_rate(i) = free.rate;
   }
@@ -123,7 +126,7 @@ std::vector<Scalar> sample_times(const Scalar& duration, const Scalar& rate) {
 template <class Scalar = double, int Modes = Eigen::Dynamic>
 class HeldTorque {
  public:
-  /// Rows of tick_states(): theta, theta', delta_1..n, delta'_1..n.
+  /// Rows of tick_states(): theta, theta', delta_1..n, delta'_1..n (ArmStateLayout).
   using TickStates = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
 
   HeldTorque() = default;
@@ -136,7 +139,7 @@ class HeldTorque {
     detail::validate_state(initial, n, "initial");
     duration_ = steps.duration();
     slack_ = detail::boundary_slack(duration_);
-    tick_states_.resize(2 + 2 * n, static_cast<Eigen::Index>(levels_.size()) + 1);
+    tick_states_.resize(ArmStateLayout{n}.rows(), static_cast<Eigen::Index>(levels_.size()) + 1);
     ArmState<Scalar, Modes> state = initial;
     store(state, 0);
     for (std::size_t k = 0; k < levels_.size(); ++k) {
@@ -181,15 +184,16 @@ class HeldTorque {
     const long tick = k < 0 ? 0 : (k > ticks() ? ticks() : k);
     const auto at = tick_states_.col(tick);
     const Scalar tau = level(tick), elapsed = tick < ticks() ? s : Scalar(0);
-    const int n = model.modes();
+    const ArmStateLayout rows{model.modes()};
     const Scalar J = model.total_inertia();
-    ControlReference<Scalar> reference{tau, at(0) + at(1) * elapsed + tau * elapsed * elapsed / (2 * J),
-                                       at(1) + tau * elapsed / J};
-    for (int i = 0; i < n; ++i) {
+    const Scalar angle = at(rows.angle()), angle_rate = at(rows.angle_rate());
+    ControlReference<Scalar> reference{tau, angle + angle_rate * elapsed + tau * elapsed * elapsed / (2 * J),
+                                       angle_rate + tau * elapsed / J};
+    for (int i = 0; i < rows.modes; ++i) {
       const Scalar omega = model.frequencies()(i);
       const Scalar particular = model.input_gains()(i) * tau / (omega * omega);
-      const auto free =
-          detail::free_motion<Scalar>(omega, model.damping()(i), {at(2 + i) - particular, at(2 + n + i)}, elapsed);
+      const auto free = detail::free_motion<Scalar>(
+          omega, model.damping()(i), {at(rows.deflection(i)) - particular, at(rows.deflection_rate(i))}, elapsed);
       reference.clamped_angle += model.hub_gains()(i) * (particular + free.deflection);
       reference.clamped_angle_rate += model.hub_gains()(i) * free.rate;
     }
@@ -213,11 +217,11 @@ class HeldTorque {
 
  private:
   void store(const ArmState<Scalar, Modes>& state, Eigen::Index column) {
-    const Eigen::Index n = state.deflection.size();
-    tick_states_(0, column) = state.angle;
-    tick_states_(1, column) = state.angle_rate;
-    tick_states_.col(column).segment(2, n) = state.deflection;
-    tick_states_.col(column).segment(2 + n, n) = state.deflection_rate;
+    const ArmStateLayout rows{static_cast<int>(state.deflection.size())};
+    tick_states_(rows.angle(), column) = state.angle;
+    tick_states_(rows.angle_rate(), column) = state.angle_rate;
+    tick_states_.col(column).segment(rows.deflection(0), rows.modes) = state.deflection;
+    tick_states_.col(column).segment(rows.deflection_rate(0), rows.modes) = state.deflection_rate;
   }
 
   Scalar period_{0};

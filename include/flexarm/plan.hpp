@@ -30,6 +30,7 @@
 #include "flexarm/held_torque.hpp"
 #include "flexarm/modal_model.hpp"
 #include "flexarm/operator_polynomial.hpp"
+#include "flexarm/plan_layout.hpp"
 #include "flexarm/plan_rows.hpp"
 #include "flexarm/plan_sums.hpp"
 #include "flexarm/profile.hpp"
@@ -44,16 +45,16 @@ class Plan {
   using Vector = Eigen::Matrix<Scalar, Modes, 1>;
   using Sample = PlanSample<Scalar, Modes>;
   using State = ArmState<Scalar, Modes>;
-  /// Rows of the coefficient table, grouped by their parity about T/2 on symmetric plans: first the odd ones
-  /// (tau, y, theta, theta'', delta, delta''), then the even ones (tau', y', theta', delta'); see detail::PlanRows.
-  static constexpr int kQuantities = Modes == Eigen::Dynamic ? Eigen::Dynamic : 7 + 3 * Modes;
-  static constexpr int kMaxQuantities = Modes == Eigen::Dynamic ? 7 + 3 * kMaxDynamicModes : 7 + 3 * Modes;
-  static constexpr int kOddRows = Modes == Eigen::Dynamic ? Eigen::Dynamic : 4 + 2 * Modes;
-  static constexpr int kEvenRows = Modes == Eigen::Dynamic ? Eigen::Dynamic : 3 + Modes;
-  static constexpr int kMaxOddRows = Modes == Eigen::Dynamic ? 4 + 2 * kMaxDynamicModes : 4 + 2 * Modes;
-  static constexpr int kMaxEvenRows = Modes == Eigen::Dynamic ? 3 + kMaxDynamicModes : 3 + Modes;
+  /// Rows of the coefficient table, in flexarm::embedded::PlanTable's order (plan_layout.hpp): grouped by their
+  /// parity about T/2 on symmetric plans, the odd ones first.
+  static constexpr int kQuantities = Modes == Eigen::Dynamic ? Eigen::Dynamic : PlanLayout{Modes}.rows();
+  static constexpr int kOddRows = Modes == Eigen::Dynamic ? Eigen::Dynamic : PlanLayout{Modes}.odd_rows();
+  static constexpr int kEvenRows = Modes == Eigen::Dynamic ? Eigen::Dynamic : PlanLayout{Modes}.even_rows();
+  static constexpr PlanLayout kMaxLayout{Modes == Eigen::Dynamic ? kMaxDynamicModes : Modes};
+  static constexpr int kMaxQuantities = kMaxLayout.rows();
+  static constexpr int kMaxOddRows = kMaxLayout.odd_rows();
+  static constexpr int kMaxEvenRows = kMaxLayout.even_rows();
   using CoefficientTable = Eigen::Matrix<Scalar, kQuantities, Eigen::Dynamic>;
-  using Rows = detail::PlanRows;
 
   /// The plan of any design-output profile from `initial` to `final_state`; every planner builds its plan here.
   /// The profile must be smooth enough for the inversion: C^(2 m n_e + 2) across its breakpoints.
@@ -128,6 +129,8 @@ class Plan {
   /// The Chebyshev coefficients of every quantity (rows as kQuantities); piece p takes columns
   /// p (degree + 1) .. p (degree + 1) + degree, in its local u = 2 (t - t_p) / (t_(p+1) - t_p) - 1.
   const CoefficientTable& coefficients() const noexcept { return coefficients_; }
+  /// Which row of coefficients() holds which quantity.
+  PlanLayout layout() const noexcept { return PlanLayout{model_.modes()}; }
   /// This plan in a caller's fixed-capacity plan table (flexarm/embedded/plan_table.hpp), rounded once to the
   /// table's scalar: what a real-time thread or a microcontroller evaluates. Needs flexarm/embedded/from_plan.hpp
   /// (flexarm.hpp includes it). No allocation. @throws InvalidInput when the plan exceeds the table's capacity.
@@ -213,7 +216,6 @@ class Plan {
       u = local_u(piece, t);
     }
     if (!held_.empty()) return evaluate_held(t, status, out);
-    const int n = model_.modes();
     Eigen::Matrix<Scalar, kQuantities, 1, 0, kMaxQuantities, 1> values(coefficients_.rows());
     if (parity_split_) {
       detail::parity_split_values<Modes, kMaxCoefficients / 2 + 1, kMaxOddRows, kMaxEvenRows>(
@@ -226,7 +228,7 @@ class Plan {
       detail::accumulate<Modes>(coefficients_.middleCols(piece * count, count), basis, values);
     }
     out.time = t;
-    detail::load_sample(values, out, n);
+    detail::load_sample(values, out, layout());
     if (status != EvalStatus::ok) {
       // Held at the boundary state: no torque, the modes in free motion (at rest for rest-to-rest plans).
       out.torque = out.torque_rate = out.angle_acceleration = Scalar(0);
@@ -277,8 +279,11 @@ class Plan {
     breakpoints_.clear();
     for (const Scalar& x : profile.breakpoints) breakpoints_.push_back(x * T);
     breakpoints_.back() = T;
-    coefficients_.resize(7 + 3 * n, piece_count * (nodes + 1));
-    Eigen::Matrix<Scalar, kQuantities, Eigen::Dynamic> values(7 + 3 * n, nodes + 1);
+    const PlanLayout rows = layout();
+    coefficients_.resize(rows.rows(), piece_count * (nodes + 1));
+    // (the rows combined from others are formed from the coefficients, in finish_table)
+    Eigen::Matrix<Scalar, kQuantities, Eigen::Dynamic> values =
+        Eigen::Matrix<Scalar, kQuantities, Eigen::Dynamic>::Zero(rows.rows(), nodes + 1);
     typename ProfileShape<Scalar>::Table table(Operators::count(n), nodes + 1);
     typename ProfileShape<Scalar>::Row points(nodes + 1);
     for (int piece = 0; piece < piece_count; ++piece) {
@@ -289,17 +294,17 @@ class Plan {
                                                            : detail::lobatto_node<Scalar>(j, nodes));
       if (profile.operator_table) profile.operator_table(piece, points, table);
       for (int j = 0; !profile.operator_table && j <= nodes; ++j) sample_at(piece, points(j), table.col(j));
-      values.row(Rows::torque()) = J / (T * T) * table.row(Operators::full(2));
-      values.row(Rows::torque_rate(n)) = J / (T * T * T) * table.row(Operators::full(3));
-      values.row(Rows::output()) = table.row(Operators::output(0));
-      values.row(Rows::output_rate(n)) = table.row(Operators::output(1)) / T;
-      values.row(Rows::angle()) = table.row(Operators::full(0));
-      values.row(Rows::angle_rate(n)) = table.row(Operators::full(1)) / T;
-      values.row(Rows::angle_acceleration()) = table.row(Operators::full(2)) / (T * T);
+      values.row(rows.torque()) = J / (T * T) * table.row(Operators::full(2));
+      values.row(rows.torque_rate()) = J / (T * T * T) * table.row(Operators::full(3));
+      values.row(rows.output()) = table.row(Operators::output(0));
+      values.row(rows.output_rate()) = table.row(Operators::output(1)) / T;
+      values.row(rows.angle()) = table.row(Operators::full(0));
+      values.row(rows.angle_rate()) = table.row(Operators::full(1)) / T;
+      values.row(rows.angle_acceleration()) = table.row(Operators::full(2)) / (T * T);
       for (int i = 0; i < n; ++i) {
-        values.row(Rows::deflection(i)) = deflection_scale(i) * table.row(Operators::without(i, 0));
-        values.row(Rows::deflection_rate(n, i)) = deflection_scale(i) * table.row(Operators::without(i, 1)) / T;
-        values.row(Rows::deflection_acceleration(n, i)) =
+        values.row(rows.deflection(i)) = deflection_scale(i) * table.row(Operators::without(i, 0));
+        values.row(rows.deflection_rate(i)) = deflection_scale(i) * table.row(Operators::without(i, 1)) / T;
+        values.row(rows.deflection_acceleration(i)) =
             deflection_scale(i) * table.row(Operators::without(i, 2)) / (T * T);
       }
       coefficients_.middleCols(piece * (nodes + 1), nodes + 1) =
@@ -330,12 +335,13 @@ class Plan {
 
   /// The overflow check and the tables every plan derives once its coefficients are in place.
   void finish_table(bool parity) {
-    const int n = model_.modes();
+    const PlanLayout rows = layout();
     detail::check_no_overflow(coefficients_, degree_, duration_);
+    detail::combine_linear_rows(model_, rows, coefficients_);  // eqs. (4), (5)
     parity_split_ = parity;
-    if (parity_split_) detail::split_by_parity(coefficients_, odd_table_, even_table_, odd_constants_, degree_, n);
-    torque_coefficients_ = coefficients_.row(Rows::torque()).transpose();
-    detail::control_rows(model_.hub_gains(), coefficients_, control_coefficients_);
+    if (parity_split_) detail::split_by_parity(coefficients_, odd_table_, even_table_, odd_constants_, degree_, rows);
+    torque_coefficients_ = coefficients_.row(rows.torque()).transpose();
+    detail::control_rows(rows, coefficients_, control_coefficients_);
   }
 
   /// The piece holding t in [0, T]: the later one at a breakpoint, and within boundary_slack(T) below it.
@@ -361,7 +367,7 @@ class Plan {
     }
     // max |tau_d|: the piece ends and the zeros of tau_d'.
     peak_torque_ = detail::max_abs_chebyshev<Scalar>(
-        torque_coefficients_, coefficients_.row(Rows::torque_rate(model_.modes())).transpose(), degree_, pieces());
+        torque_coefficients_, coefficients_.row(layout().torque_rate()).transpose(), degree_, pieces());
   }
 
   State boundary_state(const Scalar& u) const {

@@ -1,68 +1,74 @@
 /// @file
-/// The row layout of a Plan's coefficient table: one row a quantity, the odd ones about T/2 first (tau, y, theta,
-/// theta'', delta, delta''), then the even ones (tau', y', theta', delta'), so that a symmetric plan packs them apart.
+/// A Plan's coefficient table by rows (plan_layout.hpp): a sample's quantities into and out of a column, the rows
+/// that are combinations of others, and the parity split of a symmetric plan.
 #pragma once
 
 #include <Eigen/Core>
 
+#include "flexarm/plan_layout.hpp"
+
 namespace flexarm::detail {
 
-struct PlanRows {
-  static constexpr int torque() noexcept { return 0; }
-  static constexpr int output() noexcept { return 1; }
-  static constexpr int angle() noexcept { return 2; }
-  static constexpr int angle_acceleration() noexcept { return 3; }
-  static constexpr int deflection(int i) noexcept { return 4 + i; }
-  static constexpr int deflection_acceleration(int n, int i) noexcept { return 4 + n + i; }
-  static constexpr int torque_rate(int n) noexcept { return 4 + 2 * n; }
-  static constexpr int output_rate(int n) noexcept { return 5 + 2 * n; }
-  static constexpr int angle_rate(int n) noexcept { return 6 + 2 * n; }
-  static constexpr int deflection_rate(int n, int i) noexcept { return 7 + 2 * n + i; }
-};
-
-/// One column of the table (one node) from a sample whose every quantity is set.
+/// One column of the table (one node) from a sample whose torque, output, angle and deflections are set; the
+/// combined rows (combine_linear_rows) are left alone.
 template <class Sample, class Column>
-void store_sample(const Sample& s, Column&& column, int n) {
-  column(PlanRows::torque()) = s.torque;
-  column(PlanRows::torque_rate(n)) = s.torque_rate;
-  column(PlanRows::output()) = s.output;
-  column(PlanRows::output_rate(n)) = s.output_rate;
-  column(PlanRows::angle()) = s.angle;
-  column(PlanRows::angle_rate(n)) = s.angle_rate;
-  column(PlanRows::angle_acceleration()) = s.angle_acceleration;
-  column.segment(PlanRows::deflection(0), n) = s.deflection;
-  column.segment(PlanRows::deflection_rate(n, 0), n) = s.deflection_rate;
-  column.segment(PlanRows::deflection_acceleration(n, 0), n) = s.deflection_acceleration;
+void store_sample(const Sample& s, Column&& column, const PlanLayout& rows) {
+  const int n = rows.modes;
+  column(rows.torque()) = s.torque;
+  column(rows.torque_rate()) = s.torque_rate;
+  column(rows.output()) = s.output;
+  column(rows.output_rate()) = s.output_rate;
+  column(rows.angle()) = s.angle;
+  column(rows.angle_rate()) = s.angle_rate;
+  column(rows.angle_acceleration()) = s.angle_acceleration;
+  column.segment(rows.deflection(0), n) = s.deflection;
+  column.segment(rows.deflection_rate(0), n) = s.deflection_rate;
+  column.segment(rows.deflection_acceleration(0), n) = s.deflection_acceleration;
 }
 
 /// A sample's quantities from a column of evaluated rows (the inverse of store_sample).
 template <class Values, class Sample>
-void load_sample(const Values& values, Sample& out, int n) noexcept {
-  out.torque = values(PlanRows::torque());
-  out.torque_rate = values(PlanRows::torque_rate(n));
-  out.output = values(PlanRows::output());
-  out.output_rate = values(PlanRows::output_rate(n));
-  out.angle = values(PlanRows::angle());
-  out.angle_rate = values(PlanRows::angle_rate(n));
-  out.angle_acceleration = values(PlanRows::angle_acceleration());
-  out.deflection = values.segment(PlanRows::deflection(0), n);
-  out.deflection_rate = values.segment(PlanRows::deflection_rate(n, 0), n);
-  out.deflection_acceleration = values.segment(PlanRows::deflection_acceleration(n, 0), n);
+void load_sample(const Values& values, Sample& out, const PlanLayout& rows) noexcept {
+  const int n = rows.modes;
+  out.torque = values(rows.torque());
+  out.torque_rate = values(rows.torque_rate());
+  out.output = values(rows.output());
+  out.output_rate = values(rows.output_rate());
+  out.angle = values(rows.angle());
+  out.angle_rate = values(rows.angle_rate());
+  out.angle_acceleration = values(rows.angle_acceleration());
+  out.deflection = values.segment(rows.deflection(0), n);
+  out.deflection_rate = values.segment(rows.deflection_rate(0), n);
+  out.deflection_acceleration = values.segment(rows.deflection_acceleration(0), n);
 }
 
-/// The three rows eq. (15) reads (tau, theta_c, theta_c') from a coefficient table: theta_c = theta +
-/// sum phi_i'(0) delta_i (eq. (4), the hub gains) is linear, so its coefficients are the same combination of rows.
-template <class Gains, class Table, class Control>
-void control_rows(const Gains& hub_gains, const Table& coefficients, Control& control) {
-  const int n = static_cast<int>(hub_gains.size());
+/// The rows linear in theta and delta, as the same combinations of the coefficient rows: theta_c = theta +
+/// sum phi_i'(0) delta_i (eq. (4), the hub gains), y_t = theta + sum phi_i(l)/l delta_i (eq. (5)) and theta_m =
+/// theta + sum psi_i,R delta_i (the input gains), each with its rate, where the layout has them.
+template <class Model, class Table>
+void combine_linear_rows(const Model& model, const PlanLayout& rows, Table& coefficients) {
+  const auto combine = [&](int target, bool rate, const auto& gains) {
+    if (target == PlanLayout::kAbsent) return;
+    coefficients.row(target) = coefficients.row(rate ? rows.angle_rate() : rows.angle());
+    for (int i = 0; i < rows.modes; ++i)
+      coefficients.row(target) += gains(i) * coefficients.row(rate ? rows.deflection_rate(i) : rows.deflection(i));
+  };
+  combine(rows.clamped_angle(), false, model.hub_gains());
+  combine(rows.clamped_angle_rate(), true, model.hub_gains());
+  combine(rows.tip_angle(), false, model.tip_gains());
+  combine(rows.tip_angle_rate(), true, model.tip_gains());
+  combine(rows.motor_angle(), false, model.input_gains());
+  combine(rows.motor_angle_rate(), true, model.input_gains());
+}
+
+/// The three rows eq. (15) reads (tau, theta_c, theta_c'), copied together so that a control period reads them
+/// contiguously.
+template <class Table, class Control>
+void control_rows(const PlanLayout& rows, const Table& coefficients, Control& control) {
   control.resize(3, coefficients.cols());
-  control.row(0) = coefficients.row(PlanRows::torque());
-  control.row(1) = coefficients.row(PlanRows::angle());
-  control.row(2) = coefficients.row(PlanRows::angle_rate(n));
-  for (int i = 0; i < n; ++i) {
-    control.row(1) += hub_gains(i) * coefficients.row(PlanRows::deflection(i));
-    control.row(2) += hub_gains(i) * coefficients.row(PlanRows::deflection_rate(n, i));
-  }
+  control.row(0) = coefficients.row(rows.torque());
+  control.row(1) = coefficients.row(rows.clamped_angle());
+  control.row(2) = coefficients.row(rows.clamped_angle_rate());
 }
 
 /// For a symmetric profile (y - mid odd about T/2) and even operators (undamped), the odd rows have only odd
@@ -70,8 +76,8 @@ void control_rows(const Gains& hub_gains, const Table& coefficients, Control& co
 /// and are set to zero here (they are rounding, ~1e-17 of the row), then packed apart.
 template <class Table, class OddTable, class EvenTable, class OddConstants>
 void split_by_parity(Table& coefficients, OddTable& odd_table, EvenTable& even_table, OddConstants& odd_constants,
-                     int degree, int n) {
-  const Eigen::Index odd_rows = 4 + 2 * n, even_rows = 3 + n;
+                     int degree, const PlanLayout& rows) {
+  const Eigen::Index odd_rows = rows.odd_rows(), even_rows = rows.even_rows();
   odd_table.resize(odd_rows, (degree + 1) / 2);
   even_table.resize(even_rows, degree / 2 + 1);
   odd_constants = coefficients.col(0).head(odd_rows) / 2;

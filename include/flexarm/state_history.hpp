@@ -57,22 +57,25 @@ void complete_state_sample(const ModalModel<Scalar, Modes>& model, const DesignO
 }
 
 /// Samples the history's states at each piece's Lobatto nodes, with what follows from them, into `coefficients`
-/// (a Plan's table: rows as plan_rows.hpp, degree + 1 Chebyshev columns a piece). `s` is a sized scratch sample.
+/// (a Plan's table: rows as plan_layout.hpp, degree + 1 Chebyshev columns a piece; the rows combined from others
+/// zero, for the Plan to form). `s` is a sized scratch sample.
 template <class Scalar, int Modes, class Table>
 void tabulate_history(const ModalModel<Scalar, Modes>& model, const DesignOutput<Scalar, Modes>& design,
                       const StateHistory<Scalar, Modes>& history, PlanSample<Scalar, Modes>& s, Table& coefficients) {
-  const int n = model.modes(), degree = history.degree;
+  const int degree = history.degree;
+  const PlanLayout rows{model.modes()};
   const auto& breakpoints = history.breakpoints;
   const Eigen::Index piece_count = static_cast<Eigen::Index>(breakpoints.size()) - 1;
-  coefficients.resize(7 + 3 * n, piece_count * (degree + 1));
-  Eigen::Matrix<Scalar, Table::RowsAtCompileTime, Eigen::Dynamic> values(7 + 3 * n, degree + 1);
+  using Values = Eigen::Matrix<Scalar, Table::RowsAtCompileTime, Eigen::Dynamic>;
+  coefficients.resize(rows.rows(), piece_count * (degree + 1));
+  Values values = Values::Zero(rows.rows(), degree + 1);
   for (Eigen::Index piece = 0; piece < piece_count; ++piece) {
     const Scalar left = breakpoints[static_cast<std::size_t>(piece)];
     const Scalar width = breakpoints[static_cast<std::size_t>(piece) + 1] - left;
     for (int j = 0; j <= degree; ++j) {
       history.states(static_cast<int>(piece), left + width * lobatto_node<Scalar>(j, degree), s);
       complete_state_sample(model, design, s);
-      store_sample(s, values.col(j), n);
+      store_sample(s, values.col(j), rows);
     }
     coefficients.middleCols(piece * (degree + 1), degree + 1) =
         chebyshev_from_lobatto<Scalar, Table::RowsAtCompileTime>(values);

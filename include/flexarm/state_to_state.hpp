@@ -55,7 +55,7 @@ Eigen::Matrix<Scalar, Eigen::Dynamic, 1> output_derivatives(const ModalModel<Sca
 
 /// The degrees a table piece needs beyond the step's and half the oscillation's phase, for double's accuracy.
 constexpr int kResolutionMargin = 24;
-/// The most pieces a transfer to rest may take (memory: (7 + 3 n_e) (degree + 1) coefficients a piece).
+/// The most pieces a transfer to rest may take (memory: PlanLayout::rows() x (degree + 1) coefficients a piece).
 constexpr int kMaxStateToStatePieces = 4096;
 
 template <class Scalar, int Modes>

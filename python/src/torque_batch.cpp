@@ -37,7 +37,7 @@ void torque_batch(const Plan<double>& plan, const double* times, double* out, st
   const std::vector<double>& breakpoints = plan.breakpoints();
   const double duration = plan.duration();
   // The torque row of the coefficient table (column-major), each piece's degree + 1 coefficients contiguous.
-  const Eigen::VectorXd torque = plan.coefficients().row(0).transpose();
+  const Eigen::VectorXd torque = plan.coefficients().row(plan.layout().torque()).transpose();
   std::size_t start = 0;
   for (; start < count; start += kLanes) {
     const std::size_t lanes = std::min(kLanes, count - start);

@@ -276,3 +276,71 @@ TEST_CASE("a plan that does not fit the table is refused with the capacity named
   CHECK_THROWS_WITH(fill_plan_table(paper_plan(), two_modes),
                     Contains("3 modes") && Contains("exactly 2 (its Modes parameter)"));
 }
+
+namespace {
+
+/// Every row the layout names, present or not: the quantity, its index and whether it is odd about T/2.
+std::vector<std::pair<int, bool>> named_rows(const flexarm::PlanLayout& rows) {
+  std::vector<std::pair<int, bool>> named = {
+      {rows.torque(), true},          {rows.clamped_angle(), true},       {rows.output(), true},
+      {rows.angle(), true},           {rows.angle_acceleration(), true},  {rows.tip_angle(), true},
+      {rows.motor_angle(), true},     {rows.clamped_angle_rate(), false}, {rows.torque_rate(), false},
+      {rows.output_rate(), false},    {rows.angle_rate(), false},         {rows.tip_angle_rate(), false},
+      {rows.motor_angle_rate(), false}, {rows.friction_torque(), false}};
+  for (int i = 0; i < rows.modes; ++i) {
+    named.emplace_back(rows.deflection(i), true);
+    named.emplace_back(rows.deflection_acceleration(i), true);
+    named.emplace_back(rows.deflection_rate(i), false);
+  }
+  return named;
+}
+
+}  // namespace
+
+static_assert(flexarm::PlanLayout{3}.rows() == flexarm::Plan<double, 3>::kQuantities, "Plan reads the layout");
+static_assert(flexarm::PlanLayout{3}.rows() == static_cast<int>(Table<float, 3, 1, 20>::kRows),
+              "and so does the table");
+
+TEST_CASE("every kind of plan's layout names each row once, odd rows first", "[plan_table][plan_layout]") {
+  for (int kind = 0; kind < 8; ++kind)
+    for (int modes = 0; modes <= 4; ++modes) {
+      const flexarm::PlanLayout rows{modes, {(kind & 1) != 0, (kind & 2) != 0, (kind & 4) != 0}};
+      std::vector<int> seen(static_cast<std::size_t>(rows.rows()), 0);
+      int present = 0;
+      for (const auto& [row, odd] : named_rows(rows)) {
+        if (row == flexarm::PlanLayout::kAbsent) continue;
+        REQUIRE((row >= 0 && row < rows.rows()));
+        ++seen[static_cast<std::size_t>(row)];
+        CHECK(rows.is_odd(row) == odd);
+        ++present;
+      }
+      CHECK(present == rows.rows());
+      CHECK(std::all_of(seen.begin(), seen.end(), [](int count) { return count == 1; }));
+      CHECK((rows.tip_angle() == flexarm::PlanLayout::kAbsent) == !rows.kind.tip_angle);
+      CHECK((rows.motor_angle() == flexarm::PlanLayout::kAbsent) == !rows.kind.motor_angle);
+      CHECK((rows.friction_torque() == flexarm::PlanLayout::kAbsent) == !rows.kind.friction_torque);
+    }
+}
+
+TEST_CASE("a Plan holds the table's rows: filling a table halves the constant term and copies", "[plan_table]") {
+  const auto& plan = paper_plan();
+  const auto& c = plan.coefficients();
+  const flexarm::PlanLayout rows = plan.layout();
+  REQUIRE(c.rows() == rows.rows());
+  // theta_c and y_t are the combinations of eqs. (4), (5), formed from the coefficients in this order: exactly.
+  const auto& model = plan.model();
+  for (Eigen::Index k = 0; k < c.cols(); ++k) {
+    double clamped = c(rows.angle(), k), tip = c(rows.angle(), k);
+    for (int i = 0; i < rows.modes; ++i) {
+      clamped += model.hub_gains()(i) * c(rows.deflection(i), k);
+      tip += model.tip_gains()(i) * c(rows.deflection(i), k);
+    }
+    CHECK(c(rows.clamped_angle(), k) == clamped);
+    CHECK(c(rows.tip_angle(), k) == tip);
+  }
+  Table<double, 3, 1, 20> table{};
+  flexarm::embedded::fill_plan_table(plan, table);
+  for (Eigen::Index k = 0; k < c.cols(); ++k)
+    for (Eigen::Index r = 0; r < c.rows(); ++r)
+      CHECK(table.coefficients[static_cast<std::size_t>(k * c.rows() + r)] == (k == 0 ? 0.5 : 1.0) * c(r, k));
+}

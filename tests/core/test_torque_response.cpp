@@ -84,7 +84,7 @@ TEST_CASE("the two methods agree where both are accurate; the quadrature takes o
           "[torque_response]") {
   const auto& model = paper_model();
   const auto plan = flexarm::plan_rest_to_rest(model, flexarm::RestToRest<double>{0, kQuarterTurn, 2.0});
-  const Vector torque = plan.coefficients().row(0).transpose();  // row 0: tau_d (one piece)
+  const Vector torque = plan.coefficients().row(plan.layout().torque()).transpose();  // tau_d (one piece)
   for (const double zeta : {0.0, 0.1}) {
     // Mode 3 (omega T = 287) and a mode 10 times faster: the particular solution's terms fall fast.
     for (const double omega : {model.frequencies()(2), 10 * model.frequencies()(2)}) {

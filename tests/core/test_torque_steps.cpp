@@ -216,7 +216,7 @@ TEST_CASE("held-torque table: the plan's states at every tick and between, in 36
     CHECK(double(at_tick.clamped_angle) == Approx(exact.clamped_angle).margin(1e-6));
     CHECK(double(at_tick.deflection[2]) == Approx(exact.deflection(2)).margin(1e-9));
   }
-  // The size: 4 + 2 n_e numbers a tick (level and state), plus the model's constants.
+  // The size: a level and a state (kStateRows numbers) a tick, plus the model's constants.
   constexpr std::size_t per_tick = (1 + HeldTable::kStateRows) * sizeof(float);
   STATIC_REQUIRE(per_tick == 36);
   using Compact = flexarm::embedded::HeldTorqueTable<float, 3, 2000, 8>;

@@ -1,7 +1,7 @@
 /// @file
-/// Host side of the plan table: fill a flexarm::embedded::PlanTable from a checked Plan<double>. The coefficients
-/// are combined in double (eqs. (4), (5)) and rounded once to the table's scalar. The fill allocates nothing, so a
-/// non-real-time thread can fill a preallocated table and hand it to a real-time one.
+/// Host side of the plan table: fill a flexarm::embedded::PlanTable from a checked Plan<double>, whose coefficients
+/// are in the table's order (plan_layout.hpp): each is rounded once to the table's scalar and copied. The fill
+/// allocates nothing, so a non-real-time thread can fill a preallocated table and hand it to a real-time one.
 #pragma once
 
 #include <array>
@@ -24,24 +24,7 @@ struct TableShape {
   int coefficients = 0;  ///< degree + 1
   bool parity_split = false;
   bool has_tip_angle = false;
-  std::size_t rows() const noexcept { return 11 + 3 * static_cast<std::size_t>(modes); }
-};
-
-// The rows of Plan::coefficients() for n modes: tau, y, theta, theta'', delta_i, delta_i'', then tau', y', theta',
-// delta_i'.
-struct PlanRows {
-  int n;
-  int torque() const noexcept { return 0; }
-  int output() const noexcept { return 1; }
-  int angle() const noexcept { return 2; }
-  int angle_acceleration() const noexcept { return 3; }
-  int deflection(int i) const noexcept { return 4 + i; }
-  int deflection_acceleration(int i) const noexcept { return 4 + n + i; }
-  int torque_rate() const noexcept { return 4 + 2 * n; }
-  int output_rate() const noexcept { return 5 + 2 * n; }
-  int angle_rate() const noexcept { return 6 + 2 * n; }
-  int deflection_rate(int i) const noexcept { return 7 + 2 * n + i; }
-  int odd_rows() const noexcept { return 4 + 2 * n; }
+  std::size_t rows() const noexcept { return static_cast<std::size_t>(PlanLayout{modes}.rows()); }
 };
 
 /// A plan's table is parity split when it has one piece and the terms of the wrong parity are exact zeros, as the
@@ -50,12 +33,10 @@ template <int PlanModes>
 bool has_exact_parity(const Plan<double, PlanModes>& plan) noexcept {
   if (plan.pieces() != 1) return false;
   const auto& c = plan.coefficients();
-  const PlanRows rows{plan.model().modes()};
+  const PlanLayout rows = plan.layout();
   for (Eigen::Index k = 1; k < c.cols(); ++k)
-    for (Eigen::Index r = 0; r < c.rows(); ++r) {
-      const bool odd_row = r < rows.odd_rows();
-      if (odd_row != (k % 2 == 1) && c(r, k) != 0) return false;
-    }
+    for (Eigen::Index r = 0; r < c.rows(); ++r)
+      if (rows.is_odd(static_cast<int>(r)) != (k % 2 == 1) && c(r, k) != 0) return false;
   return true;
 }
 
@@ -70,47 +51,15 @@ TableShape table_shape(const Plan<double, PlanModes>& plan) noexcept {
   return shape;
 }
 
-/// Coefficient k of piece p of every table row (PlanTable's order) as the table stores it (k = 0: the constant
-/// term c_0 / 2, an exact halving), in double: writes shape.rows() values.
-/// theta_c = theta + sum phi_i'(0) delta_i (eq. (4)) and y_t = theta + sum phi_i(l)/l delta_i (eq. (5)) are
-/// linear, so their coefficients are the same combinations of the plan's.
+/// Coefficient k of piece p of every row as the table stores it, in double: the plan's column (already in the
+/// table's order, plan_layout.hpp), with k = 0 the constant term c_0 / 2 (an exact halving). Writes shape.rows()
+/// values.
 template <int PlanModes>
 void table_column(const Plan<double, PlanModes>& plan, int piece, int k, double* column) noexcept {
-  const int n = plan.model().modes();
-  const PlanRows rows{n};
   const auto& c = plan.coefficients();
   const Eigen::Index col = static_cast<Eigen::Index>(piece) * (plan.degree() + 1) + k;
-  const auto& hub_gains = plan.model().hub_gains();
-  const auto& tip_gains = plan.model().tip_gains();
   const double factor = k == 0 ? 0.5 : 1.0;
-  const auto at = [&](int row) { return factor * c(row, col); };
-  double clamped = at(rows.angle()), clamped_rate = at(rows.angle_rate());
-  double tip = at(rows.angle()), tip_rate = at(rows.angle_rate());
-  for (int i = 0; i < n; ++i) {
-    clamped += hub_gains(i) * at(rows.deflection(i));            // eq. (4)
-    clamped_rate += hub_gains(i) * at(rows.deflection_rate(i));
-    tip += tip_gains(i) * at(rows.deflection(i));                // eq. (5)
-    tip_rate += tip_gains(i) * at(rows.deflection_rate(i));
-  }
-  const auto modes = static_cast<std::size_t>(n);
-  const std::size_t odd = 6 + 2 * modes;
-  column[0] = at(rows.torque());
-  column[1] = clamped;
-  column[2] = at(rows.output());
-  column[3] = at(rows.angle());
-  column[4] = at(rows.angle_acceleration());
-  column[5] = tip;
-  column[odd + 0] = clamped_rate;
-  column[odd + 1] = at(rows.torque_rate());
-  column[odd + 2] = at(rows.output_rate());
-  column[odd + 3] = at(rows.angle_rate());
-  column[odd + 4] = tip_rate;
-  for (int i = 0; i < n; ++i) {
-    const auto index = static_cast<std::size_t>(i);
-    column[6 + index] = at(rows.deflection(i));
-    column[6 + modes + index] = at(rows.deflection_acceleration(i));
-    column[odd + 5 + index] = at(rows.deflection_rate(i));
-  }
+  for (Eigen::Index r = 0; r < c.rows(); ++r) column[r] = factor * c(r, col);
 }
 
 /// 2 / (t_(p+1) - t_p): u = (t - t_p) scale - 1 on piece p.
@@ -151,7 +100,7 @@ inline void check_capacity(const TableShape& shape, int modes, int pieces, int c
 /// @throws NumericalLimit when a rounded coefficient or that bound overflows `Scalar`.
 template <class Scalar, int PlanModes>
 void check_range(const Plan<double, PlanModes>& plan, const TableShape& shape) {
-  constexpr std::size_t kMaxRows = 11 + 3 * std::size_t(PlanModes == Eigen::Dynamic ? kMaxDynamicModes : PlanModes);
+  constexpr auto kMaxRows = static_cast<std::size_t>(Plan<double, PlanModes>::kMaxQuantities);
   std::array<double, kMaxRows> column{};
   const auto rows = shape.rows();
   for (int piece = 0; piece < shape.pieces; ++piece) {
@@ -169,7 +118,7 @@ void check_range(const Plan<double, PlanModes>& plan, const TableShape& shape) {
 
 }  // namespace detail
 
-/// Fills `table` from `plan` (its coefficients rounded once from double); unused capacity is zero.
+/// Fills `table` from `plan`: its coefficients, in the same order, rounded once from double; unused capacity is zero.
 /// Allocates nothing unless it throws.
 /// @throws InvalidInput when the plan's mode count differs from Modes or it needs more Pieces or Coefficients than
 ///         the table holds; NumericalLimit when its coefficients overflow Scalar.
@@ -201,9 +150,9 @@ void fill_plan_table(const Plan<double, PlanModes>& plan, PlanTable<Scalar, Mode
   for (int piece = 0; piece < shape.pieces; ++piece)
     for (int k = 0; k < shape.coefficients; ++k) {
       detail::table_column(plan, piece, k, column.data());
-      const std::size_t offset = (static_cast<std::size_t>(piece) * Table::kMaxCoefficients +
-                                  static_cast<std::size_t>(k)) * Table::kRows;
-      for (std::size_t r = 0; r < Table::kRows; ++r) table.coefficients[offset + r] = Scalar(column[r]);
+      Scalar* to = table.coefficients.data() +
+                   (static_cast<std::size_t>(piece) * Table::kMaxCoefficients + static_cast<std::size_t>(k)) * Table::kRows;
+      for (std::size_t r = 0; r < Table::kRows; ++r) to[r] = Scalar(column[r]);
     }
 }
 

@@ -29,7 +29,7 @@ struct HeldTableData {
   double period = 0, rate = 0, end_time = 0, peak_torque = 0, inverse_inertia = 0;
   std::vector<double> input_gains, static_gains, stiffness, friction, hub_gains, tip_gains, output_weights;
   std::vector<double> free_motion;  ///< per mode A then B, `coefficients` terms each
-  std::vector<double> levels, states;
+  std::vector<double> levels, states;  ///< states: ArmStateLayout's rows a tick, tick by tick
 };
 
 /// @throws InvalidInput when `plan` holds no held torque (it has polynomial pieces: use a PlanTable).
@@ -52,7 +52,10 @@ HeldTableData held_table_data(const Plan<double, PlanModes>& plan) {
   data.end_time = plan.duration();
   data.peak_torque = plan.peak_torque();
   data.inverse_inertia = 1 / model.total_inertia();
-  data.output_weights = {1.0, design.angle_rate_weight};
+  const ArmStateLayout state{n};
+  data.output_weights.assign(static_cast<std::size_t>(state.rows()), 0.0);
+  data.output_weights[static_cast<std::size_t>(state.angle())] = 1.0;
+  data.output_weights[static_cast<std::size_t>(state.angle_rate())] = design.angle_rate_weight;
   for (int i = 0; i < n; ++i) {
     const double omega = model.frequencies()(i), zeta = model.damping()(i);
     data.input_gains.push_back(model.input_gains()(i));
@@ -73,8 +76,10 @@ HeldTableData held_table_data(const Plan<double, PlanModes>& plan) {
     for (int row = 0; row < 2; ++row)
       for (int j = 0; j <= degree; ++j) data.free_motion.push_back(series(row, j));
   }
-  for (int i = 0; i < n; ++i) data.output_weights.push_back(design.deflection_weights(i));
-  for (int i = 0; i < n; ++i) data.output_weights.push_back(design.deflection_rate_weights(i));
+  for (int i = 0; i < n; ++i) {
+    data.output_weights[static_cast<std::size_t>(state.deflection(i))] = design.deflection_weights(i);
+    data.output_weights[static_cast<std::size_t>(state.deflection_rate(i))] = design.deflection_rate_weights(i);
+  }
   data.levels = held->levels();
   const auto& states = held->tick_states();
   data.states.assign(states.data(), states.data() + states.size());  // column-major: a tick's state contiguous

@@ -1,6 +1,7 @@
 /// @file
 /// A held-torque plan (the steps family, torque steps) as a fixed-size table: its N levels and the exact state at
-/// each of its N + 1 ticks, 4 + 2 n_e numbers a tick (36 bytes in float for n_e = 3), instead of polynomial pieces.
+/// each of its N + 1 ticks (ArmStateLayout: theta, theta', delta_i, delta_i'), a level and a state a tick (36 bytes
+/// in float for n_e = 3), instead of polynomial pieces.
 /// Inside a tick the torque is constant, so the state follows in closed form (held_torque.hpp): theta quadratic
 /// (eq. (2)), each mode (eq. (3)) its static part phi_i'(0) tau / omega_i^2 plus the free motion of the rest,
 /// delta(s) = p + (delta_0 - p) A(s) + delta_0' B(s), with A(0) = 1, A'(0) = 0, B(0) = 0, B'(0) = 1 the same for
@@ -32,7 +33,12 @@ struct HeldTorqueTable {
   static constexpr std::size_t kMaxTicks = static_cast<std::size_t>(Ticks);
   static constexpr std::size_t kMaxCoefficients = static_cast<std::size_t>(Coefficients);
   /// A tick's state: theta, theta', delta_1..n, delta'_1..n.
-  static constexpr std::size_t kStateRows = 2 + 2 * kModes;
+  static constexpr ArmStateLayout kStateLayout{Modes};
+  static constexpr std::size_t kStateRows = static_cast<std::size_t>(kStateLayout.rows());
+  static constexpr std::size_t kAngle = static_cast<std::size_t>(kStateLayout.angle());
+  static constexpr std::size_t kAngleRate = static_cast<std::size_t>(kStateLayout.angle_rate());
+  static constexpr std::size_t kDeflection = static_cast<std::size_t>(kStateLayout.deflection(0));
+  static constexpr std::size_t kDeflectionRate = static_cast<std::size_t>(kStateLayout.deflection_rate(0));
 
   int ticks;               ///< N, levels in use, 1..Ticks
   int coefficient_count;   ///< terms of each free-motion series, 2..Coefficients
@@ -48,7 +54,7 @@ struct HeldTorqueTable {
   std::array<Scalar, kModes> friction;      ///< 2 zeta_i omega_i
   std::array<Scalar, kModes> hub_gains;     ///< theta_c = theta + sum hub_i delta_i, eq. (4)
   std::array<Scalar, kModes> tip_gains;     ///< y_t = theta + sum tip_i delta_i, eq. (5)
-  /// y = w . (theta, theta', delta, delta'): the design output, eq. (6) (eq. (14) damped).
+  /// y = w . (theta, theta', delta, delta') in the state's order: the design output, eq. (6) (eq. (14) damped).
   std::array<Scalar, kStateRows> output_weights;
   /// Mode i's A then B, each coefficient_count terms of T_k(u), u = 2 s / h - 1 (k = 0: the constant term itself).
   std::array<Scalar, kModes * 2 * kMaxCoefficients> free_motion;
@@ -74,10 +80,10 @@ struct HeldTorqueTable {
   /// stored state alone.
   ControlReference<Scalar> control_reference_at_tick(int k) const noexcept {
     const Scalar* state = tick_state(k);
-    ControlReference<Scalar> reference{level(k), state[0], state[1]};
+    ControlReference<Scalar> reference{level(k), state[kAngle], state[kAngleRate]};
     for (std::size_t i = 0; i < kModes; ++i) {
-      reference.clamped_angle += hub_gains[i] * state[2 + i];
-      reference.clamped_angle_rate += hub_gains[i] * state[2 + kModes + i];
+      reference.clamped_angle += hub_gains[i] * state[kDeflection + i];
+      reference.clamped_angle_rate += hub_gains[i] * state[kDeflectionRate + i];
     }
     return reference;
   }
@@ -144,12 +150,12 @@ struct HeldTorqueTable {
     out.torque = tau;
     out.torque_rate = Scalar(0);
     out.angle_acceleration = tau * inverse_inertia;  // eq. (2)
-    out.angle = at[0] + s * (at[1] + Scalar(0.5) * s * out.angle_acceleration);
-    out.angle_rate = at[1] + s * out.angle_acceleration;
+    out.angle = at[kAngle] + s * (at[kAngleRate] + Scalar(0.5) * s * out.angle_acceleration);
+    out.angle_rate = at[kAngleRate] + s * out.angle_acceleration;
     out.clamped_angle = out.tip_angle = out.angle;
     out.clamped_angle_rate = out.tip_angle_rate = out.angle_rate;
-    out.output = output_weights[0] * out.angle + output_weights[1] * out.angle_rate;
-    out.output_rate = output_weights[0] * out.angle_rate + output_weights[1] * out.angle_acceleration;
+    out.output = output_weights[kAngle] * out.angle + output_weights[kAngleRate] * out.angle_rate;
+    out.output_rate = output_weights[kAngle] * out.angle_rate + output_weights[kAngleRate] * out.angle_acceleration;
     for (std::size_t i = 0; i < kModes; ++i) {
       Scalar a = Scalar(1), b = Scalar(0);  // A(0), B(0)
       if (s != Scalar(0)) {
@@ -161,11 +167,11 @@ struct HeldTorqueTable {
         }
       }
       const Scalar particular = static_gains[i] * tau;
-      const Scalar offset = at[2 + i] - particular, rate0 = at[2 + kModes + i];
+      const Scalar offset = at[kDeflection + i] - particular, rate0 = at[kDeflectionRate + i];
       // A' = -omega^2 B and B' = A - 2 zeta omega B (both solve the free equation of eq. (3)); at a tick itself,
       // the stored state as it is (p + (delta_0 - p) would round).
       const bool at_tick = s == Scalar(0);
-      const Scalar deflection = at_tick ? at[2 + i] : particular + offset * a + rate0 * b;
+      const Scalar deflection = at_tick ? at[kDeflection + i] : particular + offset * a + rate0 * b;
       const Scalar deflection_rate = at_tick ? rate0 : -stiffness[i] * offset * b + rate0 * (a - friction[i] * b);
       out.deflection[i] = deflection;
       out.deflection_rate[i] = deflection_rate;
@@ -176,8 +182,10 @@ struct HeldTorqueTable {
       out.deflection_acceleration[i] = acceleration;
       out.tip_angle += tip_gains[i] * deflection;
       out.tip_angle_rate += tip_gains[i] * deflection_rate;
-      out.output += output_weights[2 + i] * deflection + output_weights[2 + kModes + i] * deflection_rate;
-      out.output_rate += output_weights[2 + i] * deflection_rate + output_weights[2 + kModes + i] * acceleration;
+      out.output +=
+          output_weights[kDeflection + i] * deflection + output_weights[kDeflectionRate + i] * deflection_rate;
+      out.output_rate +=
+          output_weights[kDeflection + i] * deflection_rate + output_weights[kDeflectionRate + i] * acceleration;
     }
     if (!has_tip_angle) out.tip_angle = out.tip_angle_rate = std::numeric_limits<Scalar>::quiet_NaN();
   }

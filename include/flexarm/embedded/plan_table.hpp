@@ -15,6 +15,8 @@
 #include <cstddef>
 #include <limits>
 
+#include "flexarm/plan_layout.hpp"
+
 namespace flexarm::embedded {
 
 /// What evaluate() found (as flexarm::EvalStatus); outside [0, T] the sample is the boundary state, zero torque.
@@ -52,9 +54,10 @@ struct TableSample {
 /// A plan of `Modes` modes in at most `Pieces` polynomial pieces of at most `Coefficients` Chebyshev terms each.
 /// A trivially copyable aggregate: declare it `inline constexpr` to keep it in flash, or fill it at run time.
 ///
-/// Rows (quantities) are grouped by their parity about T/2 on symmetric plans: first the odd ones
-/// (tau, theta_c, y, theta, theta'', y_t, delta_i, delta_i''), then the even ones (theta_c', tau', y', theta', y_t',
-/// delta_i'). Piece p's coefficient k of row r is coefficients[(p * Coefficients + k) * kRows + r], of T_k(u) in the
+/// Rows (quantities) as flexarm::PlanLayout (plan_layout.hpp) gives them for the standard plan: grouped by their
+/// parity about T/2 on symmetric plans, first the odd ones (tau, theta_c, y, theta, theta'', y_t, delta_i,
+/// delta_i''), then the even ones (theta_c', tau', y', theta', y_t', delta_i'), as a flexarm::Plan holds them.
+/// Piece p's coefficient k of row r is coefficients[(p * Coefficients + k) * kRows + r], of T_k(u) in the
 /// local u = (t - t_p) scales[p] - 1, scales[p] = 2 / (t_(p+1) - t_p); k = 0 holds the constant term itself (Boost's
 /// c_0 / 2, halved when the table is filled).
 template <class Scalar, int Modes, int Pieces, int Coefficients>
@@ -63,27 +66,28 @@ struct PlanTable {
   using ScalarType = Scalar;
   using Sample = TableSample<Scalar, Modes>;
   static constexpr std::size_t kModes = static_cast<std::size_t>(Modes);
-  static constexpr std::size_t kOddRows = 6 + 2 * kModes;
-  static constexpr std::size_t kEvenRows = 5 + kModes;
-  static constexpr std::size_t kRows = kOddRows + kEvenRows;
+  static constexpr PlanLayout kLayout{Modes, kStandardPlan};
+  static constexpr std::size_t kOddRows = static_cast<std::size_t>(kLayout.odd_rows());
+  static constexpr std::size_t kEvenRows = static_cast<std::size_t>(kLayout.even_rows());
+  static constexpr std::size_t kRows = static_cast<std::size_t>(kLayout.rows());
   static constexpr std::size_t kMaxPieces = static_cast<std::size_t>(Pieces);
   static constexpr std::size_t kMaxCoefficients = static_cast<std::size_t>(Coefficients);
 
   // Row indices (see the class comment).
-  static constexpr std::size_t kTorque = 0;
-  static constexpr std::size_t kClampedAngle = 1;
-  static constexpr std::size_t kOutput = 2;
-  static constexpr std::size_t kAngle = 3;
-  static constexpr std::size_t kAngleAcceleration = 4;
-  static constexpr std::size_t kTipAngle = 5;
-  static constexpr std::size_t kDeflection = 6;
-  static constexpr std::size_t kDeflectionAcceleration = 6 + kModes;
-  static constexpr std::size_t kClampedAngleRate = kOddRows;
-  static constexpr std::size_t kTorqueRate = kOddRows + 1;
-  static constexpr std::size_t kOutputRate = kOddRows + 2;
-  static constexpr std::size_t kAngleRate = kOddRows + 3;
-  static constexpr std::size_t kTipAngleRate = kOddRows + 4;
-  static constexpr std::size_t kDeflectionRate = kOddRows + 5;
+  static constexpr std::size_t kTorque = static_cast<std::size_t>(kLayout.torque());
+  static constexpr std::size_t kClampedAngle = static_cast<std::size_t>(kLayout.clamped_angle());
+  static constexpr std::size_t kOutput = static_cast<std::size_t>(kLayout.output());
+  static constexpr std::size_t kAngle = static_cast<std::size_t>(kLayout.angle());
+  static constexpr std::size_t kAngleAcceleration = static_cast<std::size_t>(kLayout.angle_acceleration());
+  static constexpr std::size_t kTipAngle = static_cast<std::size_t>(kLayout.tip_angle());
+  static constexpr std::size_t kDeflection = static_cast<std::size_t>(kLayout.deflection(0));
+  static constexpr std::size_t kDeflectionAcceleration = static_cast<std::size_t>(kLayout.deflection_acceleration(0));
+  static constexpr std::size_t kClampedAngleRate = static_cast<std::size_t>(kLayout.clamped_angle_rate());
+  static constexpr std::size_t kTorqueRate = static_cast<std::size_t>(kLayout.torque_rate());
+  static constexpr std::size_t kOutputRate = static_cast<std::size_t>(kLayout.output_rate());
+  static constexpr std::size_t kAngleRate = static_cast<std::size_t>(kLayout.angle_rate());
+  static constexpr std::size_t kTipAngleRate = static_cast<std::size_t>(kLayout.tip_angle_rate());
+  static constexpr std::size_t kDeflectionRate = static_cast<std::size_t>(kLayout.deflection_rate(0));
 
   int pieces;              ///< pieces in use, 1..Pieces
   int coefficient_count;   ///< degree + 1, 2..Coefficients

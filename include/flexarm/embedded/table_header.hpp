@@ -147,7 +147,7 @@ std::string held_torque_table_header(const Plan<double, PlanModes>& plan, const 
   text += "    " + array(data.free_motion) + ",  // free_motion: A then B of each mode, of T_k(u)\n";
   text += "    " + array(data.levels) + ",  // levels [N m]\n";
   text += "    // states: theta, theta', delta_i, delta_i' at each tick\n    ";
-  const std::size_t rows = 2 + 2 * static_cast<std::size_t>(data.modes);
+  const auto rows = static_cast<std::size_t>(ArmStateLayout{data.modes}.rows());
   text += array_literal(data.states, scalar, rows, [](std::size_t tick) { return "tick " + std::to_string(tick); });
   text += "};\n";
   return text;
@@ -158,7 +158,7 @@ std::string held_torque_table_header(const Plan<double, PlanModes>& plan, const 
 /// The text of a C++17 header defining `plan` as `inline constexpr flexarm::embedded::PlanTable<S, n_e, pieces,
 /// degree + 1> NAME` at global scope (S float or double, coefficients rounded once from double). It includes only
 /// <flexarm/embedded/plan_table.hpp>. A held-torque plan is written as a HeldTorqueTable (held_torque_table.hpp):
-/// its levels and tick states, 4 + 2 n_e numbers a tick.
+/// its levels and tick states, a level and a state (ArmStateLayout) a tick.
 /// @throws InvalidInput when `name` is not a valid identifier (validate_identifier); NumericalLimit when the
 ///         coefficients overflow the scalar type.
 template <int PlanModes>
