@@ -51,8 +51,7 @@ class Plan {
   static constexpr int kOddRows = Modes == Eigen::Dynamic ? Eigen::Dynamic : PlanLayout{Modes}.odd_rows();
   static constexpr int kEvenRows = Modes == Eigen::Dynamic ? Eigen::Dynamic : PlanLayout{Modes}.even_rows();
   static constexpr PlanLayout kMaxLayout{Modes == Eigen::Dynamic ? kMaxDynamicModes : Modes};
-  static constexpr int kMaxQuantities = kMaxLayout.rows();
-  static constexpr int kMaxOddRows = kMaxLayout.odd_rows();
+  static constexpr int kMaxQuantities = kMaxLayout.rows(), kMaxOddRows = kMaxLayout.odd_rows();
   static constexpr int kMaxEvenRows = kMaxLayout.even_rows();
   using CoefficientTable = Eigen::Matrix<Scalar, kQuantities, Eigen::Dynamic>;
 
@@ -281,9 +280,7 @@ class Plan {
     breakpoints_.back() = T;
     const PlanLayout rows = layout();
     coefficients_.resize(rows.rows(), piece_count * (nodes + 1));
-    // (the rows combined from others are formed from the coefficients, in finish_table)
-    Eigen::Matrix<Scalar, kQuantities, Eigen::Dynamic> values =
-        Eigen::Matrix<Scalar, kQuantities, Eigen::Dynamic>::Zero(rows.rows(), nodes + 1);
+    CoefficientTable values = CoefficientTable::Zero(rows.rows(), nodes + 1);  // combined rows: finish_table
     typename ProfileShape<Scalar>::Table table(Operators::count(n), nodes + 1);
     typename ProfileShape<Scalar>::Row points(nodes + 1);
     for (int piece = 0; piece < piece_count; ++piece) {
