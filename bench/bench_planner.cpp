@@ -3,10 +3,10 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <flexarm/embedded/from_plan.hpp>
-#include <flexarm/embedded/held_torque_from_plan.hpp>
+#include <flexarm/table_export/from_plan.hpp>
+#include <flexarm/table_export/held_torque_from_plan.hpp>
 #include <flexarm/embedded/plan_table.hpp>
-#include <flexarm/embedded/replan_table.hpp>
+#include <flexarm/table_export/replan_table.hpp>
 #include <flexarm/flexarm.hpp>
 #include <flexarm/planner.hpp>
 

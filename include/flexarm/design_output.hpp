@@ -95,7 +95,7 @@ DesignOutput<Scalar, Modes> design_output(const ModalModel<Scalar, Modes>& model
     if (double_suffices)
       throw NumericalLimit("design output (eq. (8)): this scalar type is too imprecise for " + pair + ": " +
                            accuracy + "); plan in double and convert the plan to a float table "
-                           "(flexarm/embedded/from_plan.hpp) for the target");
+                           "(flexarm/table_export/from_plan.hpp) for the target");
     throw NumericalLimit("design output (eq. (8)): " + pair + " are too close: " + accuracy +
                          "; in double, frequencies must differ by more than ~1.1e-8 relative)");
   };

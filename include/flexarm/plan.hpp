@@ -131,7 +131,7 @@ class Plan {
   /// Which row of coefficients() holds which quantity.
   PlanLayout layout() const noexcept { return PlanLayout{model_.modes()}; }
   /// This plan in a caller's fixed-capacity plan table (flexarm/embedded/plan_table.hpp), rounded once to the
-  /// table's scalar: what a real-time thread or a microcontroller evaluates. Needs flexarm/embedded/from_plan.hpp
+  /// table's scalar: what a real-time thread or a microcontroller evaluates. Needs flexarm/table_export/from_plan.hpp
   /// (flexarm.hpp includes it). No allocation. @throws InvalidInput when the plan exceeds the table's capacity.
   template <class PlanTable>
   void table(PlanTable& storage) const {

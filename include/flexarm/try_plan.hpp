@@ -5,7 +5,7 @@
 /// still allocates (do it off the real-time path), and the planners throw inside; these functions catch. A
 /// translation unit compiled with -fno-exceptions cannot include the planner at all: plan in one compiled with
 /// exceptions and hand over a PlanTable (flexarm/embedded/plan_table.hpp; try_replan_into_table() in
-/// flexarm/embedded/replan_table.hpp), whose header is exception-free.
+/// flexarm/table_export/replan_table.hpp), whose header is exception-free.
 #pragma once
 
 #include "flexarm/bang_coast_bang.hpp"

@@ -1,7 +1,7 @@
 // flexarm plan: the plan sampled at the rate (CSV, or JSON with the summary and the modal data), and its plot.
 #include <cmath>
 #include <optional>
-#include <flexarm/embedded/table_header.hpp>
+#include <flexarm/table_export/table_header.hpp>
 #include <nlohmann/json.hpp>
 
 #include "arm_model.hpp"

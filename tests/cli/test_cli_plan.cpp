@@ -10,7 +10,7 @@
 
 #include "cli_runner.hpp"
 #include "flexarm/beam_modes.hpp"
-#include "flexarm/embedded/table_header.hpp"
+#include "flexarm/table_export/table_header.hpp"
 #include "flexarm/planner.hpp"
 #include "table.hpp"
 

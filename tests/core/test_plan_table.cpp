@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <flexarm/bang_coast_bang.hpp>
-#include <flexarm/embedded/from_plan.hpp>
+#include <flexarm/table_export/from_plan.hpp>
 #include <flexarm/embedded/held_torque_table.hpp>
 #include <flexarm/embedded/plan_table.hpp>
 #include <flexarm/flexarm.hpp>

@@ -3,7 +3,7 @@
 // tests' Duhamel quadrature; bad input names its field; the plan table hand-over evaluates as the plan does.
 #include <catch2/catch.hpp>
 
-#include <flexarm/embedded/replan_table.hpp>
+#include <flexarm/table_export/replan_table.hpp>
 #include <flexarm/flexarm.hpp>
 
 #include "modal_response.hpp"
@@ -113,7 +113,7 @@ TEST_CASE("replan_into_table: the replanned move through a fixed-capacity plan t
   const auto model = paper_model();
   const auto plan = flexarm::plan_rest_to_rest(model, flexarm::RestToRest<double>{0, kQuarterTurn, 2});
   const auto measured = knocked_state(plan, 0.8);
-  // Remaining 1.2 s: 4 n_e + 32 + omega_3 1.2 / 2 = 131, to 135 = 3^3 5 (embedded/replan_table.hpp): 136
+  // Remaining 1.2 s: 4 n_e + 32 + omega_3 1.2 / 2 = 131, to 135 = 3^3 5 (table_export/replan_table.hpp): 136
   // coefficients in one piece.
   using Table = flexarm::embedded::PlanTable<double, 3, 1, 136>;
   static Table table{};  // static: 25 kB a consumer would keep in its own storage, not on a stack

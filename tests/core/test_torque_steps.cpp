@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <complex>
 #include <flexarm/flexarm.hpp>
-#include <flexarm/embedded/held_torque_from_plan.hpp>
+#include <flexarm/table_export/held_torque_from_plan.hpp>
 #include <flexarm/torque_steps.hpp>
 #include <array>
 #include <memory>

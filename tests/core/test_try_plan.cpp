@@ -2,7 +2,7 @@
 // planning succeeds, and otherwise the exception's own kind and the very message it carries.
 #include <catch2/catch.hpp>
 
-#include <flexarm/embedded/replan_table.hpp>
+#include <flexarm/table_export/replan_table.hpp>
 #include <flexarm/flexarm.hpp>
 #include <flexarm/try_plan.hpp>
 #include <new>

@@ -7,6 +7,13 @@ target_include_directories(flexarm_freestanding_check PRIVATE ${PROJECT_SOURCE_D
 target_compile_features(flexarm_freestanding_check PRIVATE cxx_std_17)
 target_compile_options(flexarm_freestanding_check PRIVATE
   -ffreestanding -fno-exceptions -fno-rtti -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion -Werror)
+# And every header of include/flexarm/embedded/, so that nothing host-side moves in there (table_export/ holds that).
+file(GLOB embedded_headers RELATIVE ${PROJECT_SOURCE_DIR}/include CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/include/flexarm/embedded/*.hpp)
+list(TRANSFORM embedded_headers REPLACE "(.+)" "#include <\\1>")
+list(JOIN embedded_headers "\n" embedded_includes)
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/every_embedded_header.cpp CONTENT "${embedded_includes}\n")
+target_sources(flexarm_freestanding_check PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/every_embedded_header.cpp)
 
 # The host tool: writes the paper's plan as a header for the target, checks what the target printed.
 add_executable(flexarm_plan_tool plan_tool.cpp)

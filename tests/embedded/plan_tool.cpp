@@ -8,7 +8,7 @@
 #include <complex>
 #include <cstdio>
 #include <exception>
-#include <flexarm/embedded/table_header.hpp>
+#include <flexarm/table_export/table_header.hpp>
 #include <flexarm/flexarm.hpp>
 #include <fstream>
 #include <iostream>

@@ -1,10 +1,10 @@
-// The header writer (flexarm/embedded/table_header.hpp): headers written at build time by flexarm_plan_tool and
+// The header writer (flexarm/table_export/table_header.hpp): headers written at build time by flexarm_plan_tool and
 // compiled here define the same tables, bit for bit, as fill_plan_table() gives from the same plans; bad names and
 // scalar types are refused.
 #include <catch2/catch.hpp>
 
-#include <flexarm/embedded/from_plan.hpp>
-#include <flexarm/embedded/table_header.hpp>
+#include <flexarm/table_export/from_plan.hpp>
+#include <flexarm/table_export/table_header.hpp>
 #include <flexarm/flexarm.hpp>
 #include <string>
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <flexarm/arm_parameters.hpp>
 #include <flexarm/beam_modes.hpp>
-#include <flexarm/embedded/from_plan.hpp>
+#include <flexarm/table_export/from_plan.hpp>
 #include <flexarm/modal_model.hpp>
 #include <flexarm/planner.hpp>
 #include <flexarm/simulation/laws.hpp>

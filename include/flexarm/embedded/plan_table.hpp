@@ -3,7 +3,7 @@
 /// coefficients of every quantity a Plan evaluates, and the same evaluator (duration(), torque(t),
 /// control_reference(t), evaluate(t, sample)) without Eigen, Boost, heap, exceptions or RTTI.
 ///
-/// Planning stays on the host, in double (flexarm/embedded/from_plan.hpp fills a table from a Plan, or writes one
+/// Planning stays on the host, in double (flexarm/table_export/from_plan.hpp fills a table from a Plan, or writes one
 /// as a C++ header for flash); the table is rounded once to Scalar. The clamped angle (eq. (4)) and the tip angle
 /// (eq. (5)) are linear in theta and delta, so the table holds their coefficients precombined, and a control period
 /// evaluates three polynomials for eq. (15). Float code stays in float: every constant is written as Scalar(...).

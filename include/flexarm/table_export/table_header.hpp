@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "flexarm/embedded/from_plan.hpp"
-#include "flexarm/embedded/held_torque_from_plan.hpp"
+#include "flexarm/table_export/from_plan.hpp"
+#include "flexarm/table_export/held_torque_from_plan.hpp"
 #include "flexarm/error.hpp"
 #include "flexarm/planner.hpp"
 

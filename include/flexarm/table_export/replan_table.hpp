@@ -3,7 +3,7 @@
 /// fills a preallocated fixed-capacity PlanTable; the real-time consumer only evaluates the table, with no heap.
 #pragma once
 
-#include "flexarm/embedded/from_plan.hpp"
+#include "flexarm/table_export/from_plan.hpp"
 #include "flexarm/embedded/plan_table.hpp"
 #include "flexarm/replan.hpp"
 #include "flexarm/try_result.hpp"
