@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The hardening checks, after the release build and its tests (scripts/test.sh runs this; CI runs test.sh):
-#   1. the whole test suite again under AddressSanitizer + UndefinedBehaviorSanitizer (clang, the `asan` preset,
-#      -Werror), leaving out test_planner_multiprecision (the slowest to compile; the release run has it);
+#   1. the test suite again under AddressSanitizer + UndefinedBehaviorSanitizer (clang, the `asan` preset,
+#      -Werror), leaving out test_planner_multiprecision (the slowest to compile) and the cases labelled slow (the
+#      release run has both);
 #   2. clang-tidy (.clang-tidy) on the project's own .cpp files in src/ and fuzz/;
 #   3. cppcheck (warning, performance, portability) on src/, tests/, bench/, fuzz/, python/src/, embedded/ and docs/;
 #   4. each libFuzzer target (built by the `asan` preset beside the tests) for FLEXARM_FUZZ_SECONDS (default 20) on
@@ -22,7 +23,9 @@ step() {  # step NAME COMMAND...: runs it, prints the time it took
 sanitizers() {
   cmake --preset asan >/dev/null
   cmake --build --preset asan
-  ASAN_OPTIONS=detect_leaks=1 ctest --preset asan
+  # The cases labelled slow (LP searches, whole CLI error tables, CVODE sweeps: seconds in release, ten times that
+  # instrumented) run in the release build only; the fuzz targets cover the tool's error paths under the sanitizers.
+  ASAN_OPTIONS=detect_leaks=1 ctest --preset asan --label-exclude slow
 }
 
 tidy() {

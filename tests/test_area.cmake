@@ -68,6 +68,13 @@ function(flexarm_add_test_area)
   target_compile_definitions(${arg_NAME} PRIVATE FLEXARM_DATA_DIR="${FLEXARM_DATA_DIR}")
   catch_discover_tests(${arg_NAME} TEST_SPEC "~[slow]" TEST_PREFIX "${arg_NAME}: " DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS fast)
-  catch_discover_tests(${arg_NAME} TEST_SPEC "[slow]" TEST_PREFIX "${arg_NAME}: " DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS slow)
+  set(slow_cases "")
+  foreach(source IN LISTS sources)
+    file(STRINGS ${source} tagged REGEX "\\[slow\\]")
+    list(APPEND slow_cases ${tagged})
+  endforeach()
+  if(slow_cases)  # a discovery that finds no case warns
+    catch_discover_tests(${arg_NAME} TEST_SPEC "[slow]" TEST_PREFIX "${arg_NAME}: " DISCOVERY_TIMEOUT 60
+                         PROPERTIES LABELS slow)
+  endif()
 endfunction()

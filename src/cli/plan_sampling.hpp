@@ -39,7 +39,7 @@ class PlanRows {
   void row(double t, double* out);
 
  private:
-  void load(const PlanSample<double>& sample, double torque, double* out) const;
+  void load(const PlanSample<double>& sample, double torque, double* cell) const;
   PlanSample<double> exact_end(double t, const ArmState<double>& state) const;
 
   const Plan<double>& plan_;

@@ -30,6 +30,7 @@ class StringSink final : public Sink {
 /// buffer, never zeroed and never copied whole. finish() writes what is left.
 class BufferedWriter {
  public:
+  // cppcheck-suppress uninitMemberVar ; buffer_ is left uninitialised on purpose (see below)
   explicit BufferedWriter(Sink& sink) noexcept : sink_(sink) {}
   BufferedWriter(const BufferedWriter&) = delete;
   BufferedWriter& operator=(const BufferedWriter&) = delete;

@@ -43,8 +43,8 @@ std::string to_parameter_yaml(const IdentifiedModel& identified, const std::stri
   if (!source.empty()) title << " from " << source;
   title << "); comments give standard uncertainties (1 sigma)";
   file.header.push_back(title.str());
-  file.header.push_back("data convention: tau[k] held on [t_k, t_k + h) (zero-order hold), theta_c[k] measured at "
-                        "t_k before tau[k] acts");
+  file.header.emplace_back("data convention: tau[k] held on [t_k, t_k + h) (zero-order hold), theta_c[k] measured at "
+                           "t_k before tau[k] acts");
   file.header.push_back("fit: weighted residual chi^2/dof = " + two_digits(identified.weighted_residual) + " (" +
                         std::to_string(identified.degrees_of_freedom) + " degrees of freedom), " +
                         estimate_summary(identified) + ", resolution " + format_value(identified.resolution_hz) +

@@ -93,7 +93,7 @@ TEST_CASE("two-link plan: the laboratory arm, shoulder and elbow 90 deg in 2 s, 
   CHECK(linear_end.angle_error > 1e3 * end.angle_error);
 }
 
-TEST_CASE("two-link plan: the end residual against T and against the elbow's start angle", "[figures]") {
+TEST_CASE("two-link plan: the end residual against T and against the elbow's start angle", "[figures][slow]") {
   const auto model = TwoLinkModel<double>::from_arm(laboratory_two_link_arm<double>(), 2);
   const auto [duration, elbow] =
       GENERATE(table<double, double>({{0.5, 0}, {1, 0}, {3, 0}, {5, 0}, {2, 45}, {2, 135}, {2, -90}}));
