@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "flexarm/error.hpp"
+#include "flexarm/friction.hpp"
 
 namespace flexarm {
 
@@ -22,6 +23,7 @@ struct ArmData {
   Scalar payload_inertia{};    ///< Jp [kg m^2], >= 0
   Scalar rotor_inertia{};      ///< I_R [kg m^2], >= 0
   Scalar joint_stiffness{std::numeric_limits<Scalar>::infinity()};  ///< k [N m/rad], > 0; infinite: rigid joint
+  FrictionData<Scalar> friction{};  ///< the joint's friction (flexarm/friction.hpp); none by default
 };
 
 /// Validated arm data: every field finite, l, rho, EI > 0 and J0, Mp, Jp, I_R >= 0; k > 0, possibly infinite.
@@ -29,7 +31,7 @@ struct ArmData {
 template <class Scalar = double>
 class ArmParameters {
  public:
-  explicit ArmParameters(const ArmData<Scalar>& data) : data_(data) {
+  explicit ArmParameters(const ArmData<Scalar>& data) : data_(data), friction_(data.friction) {
     require_positive("length", data.length);
     require_positive("linear_density", data.linear_density);
     require_positive("flexural_rigidity", data.flexural_rigidity);
@@ -50,6 +52,8 @@ class ArmParameters {
   Scalar payload_inertia() const noexcept { return data_.payload_inertia; }
   Scalar rotor_inertia() const noexcept { return data_.rotor_inertia; }
   Scalar joint_stiffness() const noexcept { return data_.joint_stiffness; }
+  /// The joint's friction, validated.
+  const JointFriction<Scalar>& friction() const noexcept { return friction_; }
   /// A finite k: the rotor is a separate body behind the spring.
   bool has_elastic_joint() const { return boost::math::isfinite(data_.joint_stiffness); }
 
@@ -78,6 +82,7 @@ class ArmParameters {
   }
 
   ArmData<Scalar> data_;
+  JointFriction<Scalar> friction_;
 };
 
 /// The arm of the paper's Sect. IV (also data/paper_arm.yaml).

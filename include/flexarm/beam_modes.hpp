@@ -348,7 +348,8 @@ ModalModel<Scalar, Modes> modal_model_of(const BeamModes<Scalar>& beam,
   std::optional<Vector> elastic_hub_gains;
   if (beam.arm().has_elastic_joint()) elastic_hub_gains = hub_gains;
   return ModalModel<Scalar, Modes>(beam.total_inertia(), frequencies, input_gains, tip_gains, damping,
-                                   elastic_hub_gains);
+                                   elastic_hub_gains)
+      .with_friction(beam.arm().friction());
 }
 
 /// ModalModel<Scalar, Modes>::from_arm(arm, modes, damping): modal_model_of the first `modes` beam modes (Sect. II).

@@ -16,6 +16,7 @@
 #include <type_traits>
 
 #include "flexarm/error.hpp"
+#include "flexarm/friction.hpp"
 
 namespace flexarm {
 
@@ -112,7 +113,18 @@ class ModalModel {
 
   /// The same model with other damping ratios (validated again).
   ModalModel with_damping(const Vector& damping) const {
-    return ModalModel(total_inertia_, frequencies_, input_gains_, tip_gains_if_known(), damping, hub_gains_if_given());
+    return ModalModel(total_inertia_, frequencies_, input_gains_, tip_gains_if_known(), damping, hub_gains_if_given())
+        .with_friction(friction_);
+  }
+
+  /// The joint's friction (none unless given by with_friction, or by the arm in from_arm).
+  const JointFriction<Scalar>& friction() const noexcept { return friction_; }
+
+  /// The same model with this friction.
+  ModalModel with_friction(const JointFriction<Scalar>& friction) const {
+    ModalModel copy = *this;
+    copy.friction_ = friction;
+    return copy;
   }
 
   /// The first n modes of this one (n <= modes()), as a run-time sized model.
@@ -123,7 +135,8 @@ class ModalModel {
     if (has_tip_gains_) tips = Dynamic(tip_gains_.head(n));
     if (has_hub_gains_) hubs = Dynamic(hub_gains_.head(n));
     return ModalModel<Scalar>(total_inertia_, Dynamic(frequencies_.head(n)), Dynamic(input_gains_.head(n)), tips,
-                              Dynamic(damping_.head(n)), hubs);
+                              Dynamic(damping_.head(n)), hubs)
+        .with_friction(friction_);
   }
 
  private:
@@ -141,6 +154,7 @@ class ModalModel {
   Vector damping_;
   bool has_tip_gains_;
   bool has_hub_gains_;
+  JointFriction<Scalar> friction_;
 };
 
 /// theta_c = theta + sum_i phi_i'(0) delta_i, eq. (4): the angle of the link's tangent at the hub. Linear, so
