@@ -10,10 +10,13 @@ features: Dict[str, bool]
 MAX_COEFFICIENTS: int
 MAX_MODES: int
 
-class InvalidInput(ValueError):
+class Error(Exception):
+    kind: Optional[str]
+
+class InvalidInput(ValueError, Error):
     field: Optional[str]
 
-class NumericalLimit(ArithmeticError): ...
+class NumericalLimit(ArithmeticError, Error): ...
 
 class ArmParameters:
     def __init__(self, length: float, linear_density: float, flexural_rigidity: float, hub_inertia: float = 0.0,
@@ -199,7 +202,7 @@ def shaped_bang_bang(model: ModalModel, travel: float, torque_limit: float, kind
                      tolerance: float = 0.05) -> PiecewiseConstantTorque: ...
 
 # features["simulation"]
-class SimulationError(RuntimeError): ...
+class SimulationError(RuntimeError, Error): ...
 
 def simulate(plant: ModalModel, law: Union[Plan, MinimumPeakResult, MinimumTimeResult,
                                            Callable[[float, ArmState], float]], times: ArrayLike,
@@ -211,10 +214,10 @@ def pd_feedforward_law(plan: Plan, plant: ModalModel, kp: float, kd: float) -> C
 def vibration_energy(plant: ModalModel, deflection: ArrayLike, deflection_rate: ArrayLike) -> float: ...
 
 # features["optimization"]
-class InfeasibleLimits(RuntimeError):
+class InfeasibleLimits(RuntimeError, Error):
     smallest_feasible_duration: Optional[float]
 
-class LpError(RuntimeError): ...
+class LpError(RuntimeError, Error): ...
 
 class ProfileFamily:
     def __init__(self, intervals: int = 64, degree: int = 0, grid: int = 12, refinements: int = 6,
@@ -315,7 +318,7 @@ def compare_methods(model: ModalModel, final_angle: float, initial_angle: float 
                     tolerance: float = 0.05) -> Comparison: ...
 
 # features["identification"]
-class IdentificationError(RuntimeError): ...
+class IdentificationError(RuntimeError, Error): ...
 
 class Excitation:
     @property

@@ -27,6 +27,10 @@ namespace py = pybind11;
 using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
 void bind_errors(py::module_& module);
+/// (standard, flexarm.Error): the bases of a flexarm exception class in Python.
+py::tuple error_bases(const py::module_& module, PyObject* standard);
+/// The class attribute `kind`: the C++ Error::kind() of the exceptions it stands for, by name.
+void set_error_kind(const py::object& error_class, Status kind);
 void bind_model(py::module_& module);
 void bind_plan(py::module_& module);
 void bind_simulation(py::module_& module);

@@ -1,12 +1,27 @@
-// The library's exceptions as Python exceptions, with the C++ messages: InvalidInput is a ValueError (and keeps
-// the offending field's name), NumericalLimit an ArithmeticError.
+// The library's exceptions as Python exceptions, with the C++ messages: each is a flexarm.Error and keeps its
+// standard family (InvalidInput is a ValueError and keeps the offending field's name, NumericalLimit an
+// ArithmeticError), and its class's `kind` is the C++ Error::kind() by name.
 #include "bindings.hpp"
 
 namespace flexarm::python {
 
+py::tuple error_bases(const py::module_& module, PyObject* standard) {
+  return py::make_tuple(py::handle(standard), module.attr("Error"));
+}
+
+void set_error_kind(const py::object& error_class, Status kind) { error_class.attr("kind") = status_name(kind); }
+
 void bind_errors(py::module_& module) {
-  static py::exception<InvalidInput> invalid_input(module, "InvalidInput", PyExc_ValueError);
-  static py::exception<NumericalLimit> numerical_limit(module, "NumericalLimit", PyExc_ArithmeticError);
+  static py::exception<Error> any_error(module, "Error", PyExc_Exception);
+  any_error.doc() =
+      "What every exception of flexarm is, besides its standard family: `except flexarm.Error` catches "
+      "anything flexarm refused. `kind` names the kind of refusal ('invalid_input', 'numerical_limit', ...).";
+  any_error.attr("kind") = py::none();
+  static py::exception<InvalidInput> invalid_input(module, "InvalidInput", error_bases(module, PyExc_ValueError));
+  static py::exception<NumericalLimit> numerical_limit(module, "NumericalLimit",
+                                                       error_bases(module, PyExc_ArithmeticError));
+  set_error_kind(invalid_input, Status::invalid_input);
+  set_error_kind(numerical_limit, Status::numerical_limit);
   invalid_input.doc() =
       "An input outside its allowed range (a ValueError). The message names the field, its value and the range; "
       "`field` is the field's name, e.g. 'payload_mass' or 'frequencies[2]'.";

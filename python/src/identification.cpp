@@ -109,7 +109,9 @@ IdentifiedModel identify_with(const DoubleArray& t, const DoubleArray& tau, cons
 
 void bind_identification(py::module_& module) {
   auto& identification_error =
-      py::register_exception<IdentificationError>(module, "IdentificationError", PyExc_RuntimeError);
+      py::register_exception<IdentificationError>(module, "IdentificationError",
+                                                 error_bases(module, PyExc_RuntimeError));
+  set_error_kind(identification_error, Status::identification_failure);
   identification_error.doc() = "The data could not give a model (a RuntimeError): the fit did not converge, or "
                                "fewer modes than asked for were found.";
 

@@ -117,8 +117,11 @@ const char* const kResidualsDoc =
 }  // namespace
 
 void bind_optimization(py::module_& module) {
-  static py::exception<InfeasibleLimits> infeasible(module, "InfeasibleLimits", PyExc_RuntimeError);
-  auto& lp_error = py::register_exception<LpError>(module, "LpError", PyExc_RuntimeError);
+  static py::exception<InfeasibleLimits> infeasible(module, "InfeasibleLimits",
+                                                    error_bases(module, PyExc_RuntimeError));
+  auto& lp_error = py::register_exception<LpError>(module, "LpError", error_bases(module, PyExc_RuntimeError));
+  set_error_kind(infeasible, Status::infeasible_limits);
+  set_error_kind(lp_error, Status::lp_failure);
   infeasible.doc() = "No move of the kind asked for meets the limits (a RuntimeError); `smallest_feasible_duration` "
                      "is the smallest duration that does [s], or None when unknown.";
   lp_error.doc() = "CLP failed to solve a linear program (a RuntimeError).";

@@ -103,7 +103,9 @@ py::dict simulate_with(const ModalModel<double>& plant, py::object law, const Do
 
 void bind_simulation(py::module_& module) {
   auto& simulation_error =
-      py::register_exception<simulation::SimulationError>(module, "SimulationError", PyExc_RuntimeError);
+      py::register_exception<simulation::SimulationError>(module, "SimulationError",
+                                                          error_bases(module, PyExc_RuntimeError));
+  set_error_kind(simulation_error, Status::simulation_failure);
   simulation_error.doc() = "CVODE could not integrate (a RuntimeError): its message names the SUNDIALS call, the "
                            "time and CVODE's explanation; also when a torque law returns NaN or infinity.";
 

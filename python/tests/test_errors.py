@@ -95,3 +95,24 @@ def test_wrong_types_are_type_errors(model):
     with pytest.raises(TypeError):
         flexarm.ArmParameters(1.0)
     assert np.isfinite(flexarm.plan_rest_to_rest(model, 1, 2).peak_torque)  # ints are numbers
+
+
+def test_every_exception_is_a_flexarm_error_of_its_kind():
+    """`except flexarm.Error` catches any refusal; each class keeps its standard family and names its kind as
+    the C++ Error::kind() does."""
+    kinds = {"InvalidInput": ("invalid_input", ValueError), "NumericalLimit": ("numerical_limit", ArithmeticError)}
+    optional = {"SimulationError": ("simulation", "simulation_failure", RuntimeError),
+                "InfeasibleLimits": ("optimization", "infeasible_limits", RuntimeError),
+                "LpError": ("optimization", "lp_failure", RuntimeError),
+                "IdentificationError": ("identification", "identification_failure", RuntimeError),
+                "ParameterFileError": ("parameters", "invalid_input", ValueError)}
+    for name, (feature, kind, family) in optional.items():
+        if flexarm.features[feature]:
+            kinds[name] = (kind, family)
+    for name, (kind, family) in kinds.items():
+        error_class = getattr(flexarm, name)
+        assert issubclass(error_class, flexarm.Error) and issubclass(error_class, family), name
+        assert error_class.kind == kind, name
+    with pytest.raises(flexarm.Error) as caught:
+        paper(length=-1)
+    assert caught.value.kind == "invalid_input" and caught.value.field == "length"
