@@ -5,19 +5,21 @@
 #      release run has both);
 #   2. clang-tidy (.clang-tidy) on the project's own .cpp files in src/ and fuzz/;
 #   3. cppcheck (warning, performance, portability) on src/, tests/, bench/, fuzz/, python/src/, embedded/ and docs/;
-#   4. each libFuzzer target (built by the `asan` preset beside the tests) for FLEXARM_FUZZ_SECONDS (default 20) on
-#      its corpus in fuzz/corpus/.
-# Each step prints its wall time; any finding fails the script.
+#   4. each libFuzzer target (built by the `asan` preset beside the tests), two at a time, for FLEXARM_FUZZ_SECONDS
+#      (default 20) on its corpus in fuzz/corpus/.
+# Each step prints its wall time and CPU time; any finding fails the script.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${FLEXARM_FUZZ_SECONDS:-20}
+source scripts/cpu_time.sh
 
-step() {  # step NAME COMMAND...: runs it, prints the time it took
-  local name=$1 start=$SECONDS
+step() {  # step NAME COMMAND...: runs it, prints the wall and CPU time it took
+  local name=$1 start=$SECONDS cpu_start
+  cpu_start=$(cpu_seconds)
   shift
   echo "== check: $name" >&2
   "$@"
-  echo "== check: $name: $((SECONDS - start)) s" >&2
+  echo "== check: $name: $((SECONDS - start)) s, CPU $(($(cpu_seconds) - cpu_start)) s" >&2
 }
 
 sanitizers() {
@@ -42,17 +44,21 @@ static_analysis() {  # all of the project's own code
     src tests bench fuzz python/src embedded docs/example_plan.cpp
 }
 
-fuzz() {  # the targets the sanitizer build made
-  local target work
-  for target in parameters cli planner; do
-    work=$(mktemp -d)  # new inputs go here, not into the repository's corpus
-    # Absolute paths: fuzz_cli works in a scratch folder of its own.
-    build/asan/fuzz/fuzz_$target -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 \
-      -artifact_prefix="$PWD/build/asan/fuzz-$target-" -print_final_stats=1 "$work" "$PWD/fuzz/corpus/$target" \
-      2> "build/asan/fuzz-$target.log" || { tail -n 60 "build/asan/fuzz-$target.log" >&2; rm -rf "$work"; return 1; }
-    grep -h -e '^stat::number_of_executed_units' "build/asan/fuzz-$target.log" | sed "s/^/fuzz_$target: /" >&2
-    rm -rf "$work"
-  done
+fuzz_one() {  # fuzz_one TARGET: one libFuzzer target of the sanitizer build on its corpus
+  local target=$1 work
+  work=$(mktemp -d)  # new inputs go here, not into the repository's corpus
+  # Absolute paths: fuzz_cli works in a scratch folder of its own.
+  build/asan/fuzz/fuzz_$target -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 \
+    -artifact_prefix="$PWD/build/asan/fuzz-$target-" -print_final_stats=1 "$work" "$PWD/fuzz/corpus/$target" \
+    2> "build/asan/fuzz-$target.log" || { tail -n 60 "build/asan/fuzz-$target.log" >&2; rm -rf "$work"; return 1; }
+  grep -h -e '^stat::number_of_executed_units' "build/asan/fuzz-$target.log" | sed "s/^/fuzz_$target: /" >&2
+  rm -rf "$work"
+}
+
+fuzz() {  # the targets the sanitizer build made, two at a time: each libFuzzer process uses one core
+  export -f fuzz_one
+  export seconds
+  printf '%s\n' parameters cli planner | xargs -P 2 -I '{}' bash -c 'fuzz_one "$1"' _ '{}'
 }
 
 step "ASan + UBSan build and test suite" sanitizers
