@@ -1,6 +1,10 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
+# The sanitizer build compiles the libraries with libFuzzer's coverage instrumentation (-fsanitize=fuzzer-no-link)
+# for the fuzz targets that link them; no fuzzer runs the test code, which keeps ASan and UBSan without it.
+add_compile_options("$<$<CONFIG:Sanitize>:-fno-sanitize=fuzzer-no-link>")
+
 add_library(flexarm_test_main OBJECT support/catch_main.cpp)
 target_link_libraries(flexarm_test_main PUBLIC Catch2::Catch2)
 # Catch2's own implementation is not the code under test: the sanitizer build compiles it uninstrumented at -O0
