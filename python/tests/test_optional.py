@@ -131,3 +131,35 @@ def test_parameter_files(tmp_path):
     # Hz in the file: omega -> f -> omega loses at most a rounding or two.
     np.testing.assert_allclose(flexarm.load_model(str(written)).frequencies, model.frequencies, rtol=1e-15, atol=0)
     np.testing.assert_array_equal(flexarm.load_model(str(written)).input_gains, model.input_gains)
+
+
+@needs("parameters")
+def test_friction_keys(tmp_path):
+    # The four keys of docs/friction.md, read into the arm and into an identified model, and written back.
+    keys = "viscous_friction: 0.02\ncoulomb_friction: 0.1\nstatic_friction: 0.15\nstribeck_velocity: 0.05\n"
+    physical = tmp_path / "arm.yaml"
+    physical.write_text((SOURCE_DIR / "data" / "paper_arm.yaml").read_text() + keys)
+    arm = flexarm.load_parameters(str(physical))
+    assert (arm.viscous_friction, arm.coulomb_friction, arm.static_friction, arm.stribeck_velocity) == \
+        (0.02, 0.1, 0.15, 0.05)
+    assert flexarm.load_model(str(physical)).static_friction == 0.15  # the arm's friction is its model's
+    identified = tmp_path / "identified.yaml"
+    identified.write_text("total_inertia: 0.4\nfrequencies_hz: [4, 12]\ninput_gains: [1.5, 1.2]\n" + keys)
+    model = flexarm.load_model(str(identified))
+    assert (model.viscous_friction, model.coulomb_friction, model.static_friction, model.stribeck_velocity) == \
+        (0.02, 0.1, 0.15, 0.05)
+    for source in (arm, model):
+        written = tmp_path / "written.yaml"
+        written.write_text(flexarm.parameter_yaml(source))
+        back = flexarm.load_model(str(written))
+        assert (back.viscous_friction, back.coulomb_friction, back.static_friction, back.stribeck_velocity) == \
+            (0.02, 0.1, 0.15, 0.05)
+    # No friction: none of the keys is written, as before they existed.
+    assert "friction" not in flexarm.parameter_yaml(flexarm.paper_arm())
+    model = flexarm.ModalModel(0.4, [4.0, 12.0], [1.5, 1.2], coulomb_friction=0.1)
+    assert model.static_friction == 0.1  # F_s defaults to F_c
+    assert model.truncated(1).coulomb_friction == 0.1
+    with pytest.raises(flexarm.ParameterFileError, match=r"identified.yaml:5: coulomb_friction = -1 is invalid"):
+        identified.write_text("total_inertia: 0.4\nfrequencies_hz: [4, 12]\ninput_gains: [1.5, 1.2]\n"
+                              "viscous_friction: 0\ncoulomb_friction: -1\n")
+        flexarm.load_model(str(identified))

@@ -58,6 +58,9 @@ std::string to_parameter_yaml(const IdentifiedModel& identified, const std::stri
                 line("input_gains", "(kg m^2)^-1/2, +- " + sigma_list(identified.input_gain_sigma)),
                 line("damping", "+- " + sigma_list(identified.damping_sigma))};
   if (m.has_tip_gains()) file.lines.push_back(line("tip_gains", "+- " + sigma_list(identified.tip_gain_sigma)));
+  // The joint's friction the model carries (docs/friction.md), without an uncertainty of its own.
+  for (const char* key : {"viscous_friction", "coulomb_friction", "static_friction", "stribeck_velocity"})
+    if (values.has(key)) file.lines.push_back(line(key, ""));
   file.footer.push_back("residual compliance of the modes above the band: " +
                         format_value(identified.residual_compliance) + " rad/(N m) +- " +
                         two_digits(identified.residual_compliance_sigma));

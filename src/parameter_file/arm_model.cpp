@@ -32,6 +32,28 @@ std::optional<Vector> damping_ratios(const Parameters& parameters, int n) {
   return damping;
 }
 
+/// The joint's friction keys (docs/friction.md); absent keys: 0, static_friction absent: coulomb_friction.
+FrictionData<double> friction_data(const Parameters& parameters) {
+  const auto get = [&parameters](const char* key) -> std::optional<double> {
+    const auto found = parameters.values.find(key);
+    if (found == parameters.values.end()) return std::nullopt;
+    return found->second.values.front();
+  };
+  FrictionData<double> friction;
+  friction.viscous = get("viscous_friction").value_or(0.0);
+  friction.coulomb = get("coulomb_friction").value_or(0.0);
+  friction.static_friction = get("static_friction");
+  friction.stribeck_velocity = get("stribeck_velocity").value_or(0.0);
+  // A breakaway peak without its Stribeck velocity: the key at fault is the one given.
+  if (friction.static_friction && !parameters.has("stribeck_velocity") && *friction.static_friction > friction.coulomb)
+    reject(parameters, "static_friction",
+           "static_friction = " + flexarm::detail::format_value(*friction.static_friction) +
+               " > coulomb_friction = " + flexarm::detail::format_value(friction.coulomb) +
+               " needs a stribeck_velocity > 0, which is not given: allowed static_friction = coulomb_friction "
+               "without one");
+  return friction;
+}
+
 /// The first `n` modes of an identified model.
 ModalModel<double> identified_model(const Parameters& parameters, int n, const std::optional<Vector>& damping) {
   for (const char* key : {"total_inertia", "frequencies_hz", "input_gains"})
@@ -60,9 +82,11 @@ ModalModel<double> identified_model(const Parameters& parameters, int n, const s
   std::optional<Vector> tips;
   if (parameters.has("tip_gains")) tips = list("tip_gains");
   const Vector gains = list("input_gains");
+  const FrictionData<double> friction = friction_data(parameters);
   try {
     return ModalModel<double>(parameters.values.at("total_inertia").values.front(), Vector(kTwoPi * hertz), gains,
-                              tips, damping);
+                              tips, damping)
+        .with_friction(JointFriction<double>(friction));
   } catch (const InvalidInput& error) {
     rethrow_located(parameters, error);
   }
@@ -101,6 +125,7 @@ std::optional<ArmParameters<double>> arm_parameters(const Parameters& parameters
   data.payload_inertia = get("payload_inertia");
   data.rotor_inertia = get("rotor_inertia");
   data.joint_stiffness = get("joint_stiffness", HUGE_VAL);  // absent: the rigid joint
+  data.friction = friction_data(parameters);
   try {
     return ArmParameters<double>(data);
   } catch (const InvalidInput& error) {

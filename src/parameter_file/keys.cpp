@@ -20,6 +20,12 @@ const std::vector<KeySpec>& keys() {
       {"input_gains", true, KeyKind::identified, true, "identified input gains phi_i'(0) [(kg m^2)^-1/2], non-zero"},
       {"tip_gains", true, KeyKind::identified, false, "identified tip gains phi_i(l)/l (optional)"},
       {"damping", true, KeyKind::common, false, "modal damping ratios zeta_i in [0, 1) (one for all, or one per mode)"},
+      {"viscous_friction", false, KeyKind::common, false, "viscous joint friction b [N m s/rad], >= 0 (default 0)"},
+      {"coulomb_friction", false, KeyKind::common, false, "Coulomb joint friction F_c [N m], >= 0 (default 0)"},
+      {"static_friction", false, KeyKind::common, false,
+       "static (breakaway) joint friction F_s [N m], >= coulomb_friction (default coulomb_friction)"},
+      {"stribeck_velocity", false, KeyKind::common, false,
+       "Stribeck velocity v_s [rad/s], > 0 when static_friction > coulomb_friction (default 0)"},
   };
   return table;
 }

@@ -39,6 +39,23 @@ std::string write(const Parameters& parameters) {
   return write(document);
 }
 
+namespace {
+
+/// The joint's friction keys that differ from their defaults (none without friction): static_friction where it is
+/// not coulomb_friction, stribeck_velocity where it is not 0.
+void set_friction(Parameters& parameters, const FrictionData<double>& friction) {
+  const auto set = [&parameters](const char* key, double value) {
+    if (value != 0) parameters.values[key] = Value{{value}, false, ""};
+  };
+  set("viscous_friction", friction.viscous);
+  set("coulomb_friction", friction.coulomb);
+  if (friction.static_friction && *friction.static_friction != friction.coulomb)
+    parameters.values["static_friction"] = Value{{*friction.static_friction}, false, ""};
+  set("stribeck_velocity", friction.stribeck_velocity);
+}
+
+}  // namespace
+
 Parameters parameters_of(const ArmData<double>& arm) {
   Parameters parameters;
   const auto set = [&parameters](const char* key, double value) { parameters.values[key] = Value{{value}, false, ""}; };
@@ -51,6 +68,7 @@ Parameters parameters_of(const ArmData<double>& arm) {
   const bool elastic = std::isfinite(arm.joint_stiffness) || arm.rotor_inertia != 0;
   if (elastic) set("rotor_inertia", arm.rotor_inertia);
   if (elastic) set("joint_stiffness", arm.joint_stiffness);
+  set_friction(parameters, arm.friction);
   return parameters;
 }
 
@@ -69,6 +87,7 @@ Parameters parameters_of(const ModalModel<double>& model) {
   set("input_gains", model.input_gains());
   if (model.has_tip_gains()) set("tip_gains", model.tip_gains());
   set("damping", model.damping());
+  set_friction(parameters, model.friction().data());
   return parameters;
 }
 

@@ -17,6 +17,16 @@ using cli_test::BadCase;
 using cli_test::check_bad;
 using cli_test::write;
 
+namespace {
+
+/// The arguments with the flags of an identified two-mode model after them.
+std::vector<std::string> with_identified(std::vector<std::string> args) {
+  args.insert(args.end(), {"--total-inertia", "0.4", "--frequencies-hz", "4,12", "--input-gains", "5,10"});
+  return args;
+}
+
+}  // namespace
+
 TEST_CASE("usage errors: unknown flag or subcommand, wrong type on a flag, bad option values (exit 2)", "[slow]") {
   const std::string folder = cli_test::scratch_folder("usage");
   const std::vector<BadCase> cases = {
@@ -148,12 +158,6 @@ TEST_CASE("every invalid physical value in the file names the file, the line and
 TEST_CASE("the elastic joint's keys: a bad rotor inertia or stiffness, or either with an identified model") {
   const std::string folder = cli_test::scratch_folder("elastic");
   const std::string arm = "length: 0.7\n" + arm_tail;  // five lines: the elastic keys are on lines 6 and 7
-  const std::vector<std::string> identified = {"--total-inertia", "0.4", "--frequencies-hz", "4,12", "--input-gains",
-                                               "5,10"};
-  const auto with_identified = [&identified](std::vector<std::string> args) {
-    args.insert(args.end(), identified.begin(), identified.end());
-    return args;
-  };
   // Flags: exit 2, the message names the field, its value and the allowed range, and the flag.
   const std::vector<BadCase> usage = {
       {{"plan", "--rotor-inertia", "-1"}, 2, {"rotor_inertia = -1", "a finite value >= 0", "--rotor-inertia"}},
@@ -187,6 +191,43 @@ TEST_CASE("the elastic joint's keys: a bad rotor inertia or stiffness, or either
             folder);
   write(folder, "identified.yaml", "rotor_inertia: 1\ntotal_inertia: 0.4\nfrequencies_hz: [4, 12]\ninput_gains: [5, 10]\n");
   check_bad({{"simulate", "--params", "{DIR}/identified.yaml"}, 1, {"identified.yaml:1", "cannot mix", "'rotor_inertia'"}},
+            folder);
+}
+
+TEST_CASE("the joint friction's keys (docs/friction.md): each bad value as a flag, in a file, with an identified model") {
+  const std::string folder = cli_test::scratch_folder("friction");
+  // Flags: exit 2, the message names the field, its value and the allowed range, and the flag.
+  const std::vector<BadCase> usage = {
+      {{"plan", "--viscous-friction", "-0.02"}, 2, {"viscous_friction = -0.02", ">= 0", "--viscous-friction"}},
+      {{"plan", "--viscous-friction", "inf"}, 2, {"viscous_friction = inf", "finite", "--viscous-friction"}},
+      {{"plan", "--coulomb-friction", "-0.1"}, 2, {"coulomb_friction = -0.1", ">= 0", "--coulomb-friction"}},
+      {{"simulate", "--coulomb-friction", "nan"}, 2, {"coulomb_friction = nan", "--coulomb-friction"}},
+      {{"plan", "--coulomb-friction", "0.2", "--static-friction", "0.1"}, 2,
+       {"static_friction = 0.1", ">= coulomb_friction = 0.2", "--static-friction"}},
+      {{"plan", "--static-friction", "0.15"}, 2, {"static_friction = 0.15", "stribeck_velocity > 0", "--static-friction"}},
+      {{"plan", "--static-friction", "0.15", "--stribeck-velocity", "-1"}, 2,
+       {"stribeck_velocity = -1", "> 0", "--stribeck-velocity"}},
+      {with_identified({"plan", "--coulomb-friction", "-1"}), 2, {"coulomb_friction = -1", "--coulomb-friction"}},
+  };
+  for (const auto& bad : usage) check_bad(bad, folder);
+  // The file: exit 1, the message names the file's line (as every value of the file).
+  struct Value {
+    std::string text, says;
+  };
+  const std::string arm = "length: 0.7\n" + arm_tail;  // five lines: the friction keys start on line 6
+  const std::vector<Value> values = {
+      {"viscous_friction: -1\n", "arm.yaml:6: viscous_friction = -1 is invalid: allowed a finite value >= 0"},
+      {"coulomb_friction: .nan\n", "arm.yaml:6: coulomb_friction = nan"},
+      {"coulomb_friction: 0.1\nstatic_friction: 0.05\n", "arm.yaml:7: static_friction = 0.05 is invalid"},
+      {"coulomb_friction: 0.1\nstatic_friction: 0.15\nstribeck_velocity: 0\n", "arm.yaml:8: stribeck_velocity = 0"},
+  };
+  for (const auto& bad : values) {
+    write(folder, "arm.yaml", arm + bad.text);
+    check_bad({{"plan", "--params", "{DIR}/arm.yaml"}, 1, {bad.says}}, folder);
+  }
+  write(folder, "identified.yaml",
+        "total_inertia: 0.4\nfrequencies_hz: [4, 12]\ninput_gains: [5, 10]\nviscous_friction: -0.5\n");
+  check_bad({{"simulate", "--params", "{DIR}/identified.yaml"}, 1, {"identified.yaml:4", "viscous_friction = -0.5"}},
             folder);
 }
 

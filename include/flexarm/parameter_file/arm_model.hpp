@@ -1,6 +1,6 @@
 /// @file
 /// What a parameter file describes: a physical arm (Sect. II) and the modal model of its beam modes, or an
-/// identified modal model (the paper's second remark), with the file's damping.
+/// identified modal model (the paper's second remark), with the file's damping and joint friction.
 #pragma once
 
 #include <optional>
@@ -38,7 +38,7 @@ class ArmModel {
 };
 
 /// The physical arm, when the parameters describe one (none: an identified model); the absent optional keys take
-/// their defaults (0; joint_stiffness infinite, the rigid joint).
+/// their defaults (0; joint_stiffness infinite, the rigid joint; static_friction coulomb_friction).
 /// @throws InvalidInput (located, its key as field()) for a physical key beside identified ones, a missing required
 ///         key (the first missing one as field()) or a value out of range.
 std::optional<ArmParameters<double>> arm_parameters(const Parameters& parameters);

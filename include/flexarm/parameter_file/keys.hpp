@@ -9,7 +9,7 @@
 namespace flexarm::parameter_file {
 
 /// What a key describes: the physical arm (Sect. II), an identified modal model (the paper's second remark), or
-/// either (damping).
+/// either (damping, the joint's friction of docs/friction.md).
 enum class KeyKind { physical, identified, common };
 
 struct KeySpec {

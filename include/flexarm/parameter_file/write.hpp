@@ -35,12 +35,13 @@ std::string write(const Document& document);
 /// @throws InvalidInput as write(const Document&).
 std::string write(const Parameters& parameters);
 
-/// The keys of a physical arm: the six of Sect. II, and rotor_inertia and joint_stiffness for an elastic joint
-/// (a finite joint_stiffness, or a rotor inertia that is not 0).
+/// The keys of a physical arm: the six of Sect. II, rotor_inertia and joint_stiffness for an elastic joint
+/// (a finite joint_stiffness, or a rotor inertia that is not 0), and those of the joint's friction that are not at
+/// their defaults (docs/friction.md; none for a joint without friction).
 Parameters parameters_of(const ArmData<double>& arm);
 
 /// The keys of an identified model: total_inertia, frequencies_hz (omega_i / 2 pi), input_gains, tip_gains when
-/// the model has them, damping.
+/// the model has them, damping, and the friction keys as for an arm.
 /// @throws InvalidInput (field "hub_gains") for a model behind an elastic joint, whose hub gains no key holds:
 ///         write its arm instead.
 Parameters parameters_of(const ModalModel<double>& model);
