@@ -63,6 +63,7 @@ struct SimulateOptions {
   double stiffness_scale = 1;            ///< EI of the plant / EI of the model
   double payload_scale = 1;              ///< Mp (and Jp) of the plant / of the model
   std::optional<std::vector<double>> plant_damping;  ///< zeta_i of the plant (default: the model's)
+  double plant_friction_scale = 1;       ///< the plant's four friction values / the model's (docs/friction.md)
   std::optional<double> initial_angle_deg;           ///< default: --from
   std::optional<double> initial_rate_deg;
   std::optional<std::vector<double>> initial_deflection, initial_deflection_rate;

@@ -160,6 +160,9 @@ void add_simulate_options(CLI::App& app, cli::SimulateOptions& sim) {
       ->check(non_negative)->group(plant)->type_name("X");
   app.add_option("--plant-damping", sim.plant_damping, "plant damping ratios zeta_i (one for all, or one per mode)")
       ->delimiter(',')->group(plant)->type_name("LIST");
+  app.add_option("--plant-friction-scale", sim.plant_friction_scale,
+                 "plant joint friction / model joint friction: all four values (docs/friction.md; default 1)")
+      ->check(non_negative)->group(plant)->type_name("X");
   app.add_option("--initial-angle", sim.initial_angle_deg, "plant initial angle [deg] (default --from)")->group(plant)->type_name("DEG");
   app.add_option("--initial-rate", sim.initial_rate_deg, "plant initial rate [deg/s] (default 0)")->group(plant)->type_name("DEG/S");
   app.add_option("--initial-deflection", sim.initial_deflection, "plant initial deflections delta_i")

@@ -23,7 +23,8 @@
 namespace flexarm::cli {
 namespace {
 
-/// The plant's description: the model's, with EI and the payload scaled, its own mode count and damping.
+/// The plant's description: the model's, with EI, the payload and the joint's friction scaled, its own mode count
+/// and damping.
 ArmInput plant_input(const ArmInput& model, const SimulateOptions& options) {
   ArmInput plant = model;
   const auto scale = [&plant](const char* key, double factor, const char* flag) {
@@ -43,6 +44,8 @@ ArmInput plant_input(const ArmInput& model, const SimulateOptions& options) {
     scale("payload_mass", options.payload_scale, "--payload-scale");
     scale("payload_inertia", options.payload_scale, "--payload-scale");
   }
+  for (const char* key : {"viscous_friction", "coulomb_friction", "static_friction", "stribeck_velocity"})
+    scale(key, options.plant_friction_scale, "--plant-friction-scale");
   if (options.plant_damping) plant.values["damping"] = ParameterValue{*options.plant_damping, true, "--plant-damping"};
   return plant;
 }
@@ -69,17 +72,22 @@ ArmState<double> initial_state(const Plan<double>& plan, int plant_modes, const 
   return state;
 }
 
-/// The CSV's columns; theta_m and theta_m_dot (after theta_c_dot) only behind an elastic joint (`motor`).
-Table simulation_table(const simulation::SimulationResult& result, int n, bool motor) {
+/// The CSV's columns; tau_friction and stuck (after tau) only for a plant with joint friction (`friction`),
+/// theta_m and theta_m_dot (after theta_c_dot) only behind an elastic joint (`motor`).
+Table simulation_table(const simulation::SimulationResult& result, int n, bool motor, bool friction) {
   Table table;
-  table.columns = {"t", "tau", "theta", "theta_dot", "theta_c", "theta_c_dot"};
+  table.columns = {"t", "tau"};
+  if (friction) table.columns.insert(table.columns.end(), {"tau_friction", "stuck"});
+  table.columns.insert(table.columns.end(), {"theta", "theta_dot", "theta_c", "theta_c_dot"});
   if (motor) table.columns.insert(table.columns.end(), {"theta_m", "theta_m_dot"});
   table.columns.emplace_back("y_tip");
   for (int i = 1; i <= n; ++i) table.columns.push_back("delta_" + std::to_string(i));
   for (int i = 1; i <= n; ++i) table.columns.push_back("delta_dot_" + std::to_string(i));
   table.cells.reserve(result.samples.size() * table.columns.size());
   for (const auto& s : result.samples) {
-    table.cells.insert(table.cells.end(), {s.time, s.torque, s.angle, s.angle_rate, s.clamped_angle, s.clamped_angle_rate});
+    table.cells.insert(table.cells.end(), {s.time, s.torque});
+    if (friction) table.cells.insert(table.cells.end(), {s.friction_torque, s.stuck ? 1.0 : 0.0});
+    table.cells.insert(table.cells.end(), {s.angle, s.angle_rate, s.clamped_angle, s.clamped_angle_rate});
     if (motor) table.cells.insert(table.cells.end(), {s.motor_angle, s.motor_angle_rate});
     table.cells.push_back(s.tip_angle);
     for (int i = 0; i < n; ++i) table.cells.push_back(s.deflection(i));
@@ -231,7 +239,7 @@ void run_simulate(const CommonOptions& common, const PlanOptions& options, const
   } catch (const simulation::SimulationError& error) {
     throw Failure(std::string("simulation failed: ") + error.what());
   }
-  const Table table = simulation_table(result, plant.modes(), plant.has_hub_gains());
+  const Table table = simulation_table(result, plant.modes(), plant.has_hub_gains(), !plant.friction().is_zero());
 
   std::unique_ptr<AtomicFile> plot;
   if (!common.plot.empty()) {

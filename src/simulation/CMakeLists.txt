@@ -1,7 +1,7 @@
 # flexarm::simulation: the CVODE simulator. Its own target, so that code that only plans never links SUNDIALS.
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
 
-add_library(flexarm_simulation STATIC cvode.cpp simulator.cpp residual.cpp laws.cpp sampled_run.cpp
+add_library(flexarm_simulation STATIC cvode.cpp simulator.cpp stick_slip.cpp residual.cpp laws.cpp sampled_run.cpp
                                       two_link_simulator.cpp two_link_laws.cpp)
 add_library(flexarm::simulation ALIAS flexarm_simulation)
 set_target_properties(flexarm_simulation PROPERTIES EXPORT_NAME simulation POSITION_INDEPENDENT_CODE ON)

@@ -82,6 +82,18 @@ struct CvodeCallbacks {
     }
   }
 
+  static int root(sunrealtype t, N_Vector x, sunrealtype* g, void* user_data) noexcept {
+    auto& self = *static_cast<Cvode*>(user_data);
+    try {
+      const Eigen::Map<const Eigen::VectorXd> in(N_VGetArrayPointer(x), self.size_);
+      g[0] = self.root_(t, in);
+      return 0;
+    } catch (...) {
+      if (!self.pending_) self.pending_ = std::current_exception();
+      return -1;
+    }
+  }
+
   static void error_handler(int error_code, const char* module, const char* function, char* message,
                             void* user_data) noexcept {
     auto& self = *static_cast<Cvode*>(user_data);
@@ -156,12 +168,24 @@ void Cvode::initialize(double t0, const ConstVectorRef& x0) {
     check(CVodeSetLinearSolver(memory, handles_->solver.get(), handles_->matrix.get()), "CVodeSetLinearSolver");
     check(CVodeSetJacFn(memory, &CvodeCallbacks::jacobian), "CVodeSetJacFn");
     if (settings_.max_step > 0) check(CVodeSetMaxStep(memory, settings_.max_step), "CVodeSetMaxStep");
+    if (root_) {
+      check(CVodeRootInit(memory, 1, &CvodeCallbacks::root), "CVodeRootInit");
+      check(CVodeSetRootDirection(memory, &root_direction_), "CVodeSetRootDirection");
+      // A root function that stays zero for a while (a joint at rest) is expected, not worth a warning.
+      check(CVodeSetNoInactiveRootWarn(memory), "CVodeSetNoInactiveRootWarn");
+    }
     initialized_ = true;
   } else {
     accumulate_stats();  // CVodeReInit zeroes CVODE's counters
     check(CVodeReInit(memory, t0, handles_->state.get()), "CVodeReInit");
   }
   time_ = t0;
+}
+
+void Cvode::set_root(Root g, int direction) {
+  if (initialized_) throw SimulationError("CVodeRootInit", CV_ILL_INPUT, "Cvode::set_root called after initialize");
+  root_ = std::move(g);
+  root_direction_ = direction;
 }
 
 void Cvode::set_stop_time(double t_stop) {
@@ -187,6 +211,7 @@ bool Cvode::advance(double t_out) {
     check(CVodeSetMaxNumSteps(memory, remaining), "CVodeSetMaxNumSteps");
   }
   last_error_.clear();
+  root_found_ = false;
   sunrealtype reached = time_;
   const int flag = CVode(memory, t_out, handles_->state.get(), &reached, CV_NORMAL);
   if (flag < 0) {
@@ -207,6 +232,7 @@ bool Cvode::advance(double t_out) {
     throw SimulationError("CVode", flag, message.str());
   }
   time_ = reached;
+  root_found_ = flag == CV_ROOT_RETURN;
   return flag == CV_TSTOP_RETURN;
 }
 

@@ -17,6 +17,20 @@ bool apart(double a, double b) {
   return std::abs(b - a) > 16 * std::numeric_limits<double>::epsilon() * std::max(std::abs(a), std::abs(b));
 }
 
+/// Integrates to t_out (ahead of the integrator's time) across every root on the way: restart() there, then a fresh
+/// start that stops again at `stop`. A root a few rounding errors from t_out is the state at t_out.
+void advance_across_roots(Cvode& integrator, double t_out, double stop, const Restart& restart) {
+  while (apart(integrator.time(), t_out)) {
+    integrator.advance(t_out);
+    if (!integrator.root_found()) return;
+    const double t = integrator.time();
+    Eigen::VectorXd x = integrator.state();
+    restart(t, x, true);
+    integrator.initialize(t, x);
+    if (apart(t, stop)) integrator.set_stop_time(stop);
+  }
+}
+
 }  // namespace
 
 void validate_sampling(const std::vector<double>& times, const SimulationOptions& options) {
@@ -56,7 +70,8 @@ Cvode::Settings cvode_settings(const SimulationOptions& options) {
 
 void run_sampled(Cvode& integrator, const Eigen::VectorXd& x0, const std::vector<double>& sample_times,
                  const std::vector<double>& breakpoints,
-                 const std::function<void(double t, const Eigen::Ref<const Eigen::VectorXd>& x)>& on_sample) {
+                 const std::function<void(double t, const Eigen::Ref<const Eigen::VectorXd>& x)>& on_sample,
+                 const Restart& restart) {
   const double t0 = sample_times.front(), t_end = sample_times.back();
   std::vector<double> breaks;
   for (double b : breakpoints)
@@ -68,9 +83,11 @@ void run_sampled(Cvode& integrator, const Eigen::VectorXd& x0, const std::vector
                breaks.end());
   breaks.back() = t_end;
 
-  on_sample(t0, x0);
+  Eigen::VectorXd start = x0;
+  if (restart) restart(t0, start, false);
+  on_sample(t0, start);
   if (sample_times.size() == 1) return;
-  integrator.initialize(t0, x0);
+  integrator.initialize(t0, start);
   std::size_t next_break = 0;
   integrator.set_stop_time(breaks[next_break]);
   for (std::size_t k = 1; k < sample_times.size(); ++k) {
@@ -78,14 +95,21 @@ void run_sampled(Cvode& integrator, const Eigen::VectorXd& x0, const std::vector
     // Cross every breakpoint up to the target: stop exactly there, restart with a fresh history.
     while (next_break + 1 < breaks.size() && breaks[next_break] <= target) {
       const double b = breaks[next_break];
-      if (apart(integrator.time(), b)) integrator.advance(b);
-      const Eigen::VectorXd state = integrator.state();
+      if (restart)
+        advance_across_roots(integrator, b, b, restart);
+      else if (apart(integrator.time(), b))
+        integrator.advance(b);
+      Eigen::VectorXd state = integrator.state();
+      if (restart) restart(b, state, false);
       integrator.initialize(b, state);
       ++next_break;
       integrator.set_stop_time(breaks[next_break]);
     }
     // A target a few rounding errors past the state (a breakpoint next to a sample time) is that state.
-    if (target > integrator.time() && apart(integrator.time(), target)) integrator.advance(target);
+    if (restart && target > integrator.time())
+      advance_across_roots(integrator, target, breaks[next_break], restart);
+    else if (target > integrator.time() && apart(integrator.time(), target))
+      integrator.advance(target);
     on_sample(target, integrator.state());
   }
 }

@@ -33,10 +33,16 @@ Cvode make_integrator(System& system, const SimulationOptions& options) {
       cvode_settings(options));
 }
 
+/// A system with modes (a joint that sticks or slides) at the start, at each breakpoint and at each zero of the
+/// integrator's root function (`at_root`): it sets its mode for what follows and may correct the state x in place.
+using Restart = std::function<void(double t, Eigen::VectorXd& x, bool at_root)>;
+
 /// Integrates from x0 at sample_times.front() and calls on_sample(t, x) at every sample time (the first with x0),
-/// stopping exactly at each breakpoint inside the span and restarting there with a fresh history.
+/// stopping exactly at each breakpoint inside the span and restarting there with a fresh history; with `restart`,
+/// also at every root the integrator finds, after restart() has had its say there.
 void run_sampled(Cvode& integrator, const Eigen::VectorXd& x0, const std::vector<double>& sample_times,
                  const std::vector<double>& breakpoints,
-                 const std::function<void(double t, const Eigen::Ref<const Eigen::VectorXd>& x)>& on_sample);
+                 const std::function<void(double t, const Eigen::Ref<const Eigen::VectorXd>& x)>& on_sample,
+                 const Restart& restart = {});
 
 }  // namespace flexarm::simulation::sampling

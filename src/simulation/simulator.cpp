@@ -8,6 +8,7 @@
 
 #include "flexarm/error.hpp"
 #include "sampled_run.hpp"
+#include "stick_slip.hpp"
 
 namespace flexarm::simulation {
 namespace {
@@ -16,7 +17,7 @@ namespace {
 class Plant {
  public:
   Plant(const ModalModel<double>& model, const TorqueLaw& law, std::optional<double> torque_limit)
-      : n_(model.modes()), law_(law), torque_limit_(torque_limit) {
+      : n_(model.modes()), law_(law), torque_limit_(torque_limit), friction_(model) {
     const Eigen::Index n = n_;
     inverse_inertia_ = 1.0 / model.total_inertia();
     input_gains_ = model.input_gains();
@@ -52,16 +53,34 @@ class Plant {
     return applied;
   }
 
-  // eqs. (2)-(3): theta'' = tau / J, delta'' = phi'(0) tau - 2 zeta omega delta' - omega^2 delta.
+  /// The torque that drives eqs. (2)-(3): the applied one less the joint's friction.
+  double net_torque(double t, const Eigen::Ref<const Eigen::VectorXd>& x) {
+    const double applied = torque(t, x);
+    return friction_.active() ? applied - friction_.torque(x, applied) : applied;
+  }
+
+  const internal::StickSlip& friction() const noexcept { return friction_; }
+
+  /// CVODE's root function: where the friction's mode ends.
+  double margin(double t, const Eigen::Ref<const Eigen::VectorXd>& x) { return friction_.margin(x, torque(t, x)); }
+
+  /// The mode from t on (sample_run's restart), x's rate set to 0 where the joint rests.
+  void restart(double t, Eigen::VectorXd& x, bool at_root) {
+    const bool resting = friction_.settle(x, at_root);
+    friction_.choose(x, torque(t, x), resting, at_root);
+  }
+
+  // eqs. (2)-(3): theta'' = tau / J, delta'' = phi'(0) tau - 2 zeta omega delta' - omega^2 delta (net tau).
   void rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot) {
-    const double tau = torque(t, x);
+    const double tau = net_torque(t, x);
     const Eigen::Index n = n_;
     xdot.head(n + 1) = x.tail(n + 1);
     xdot(n + 1) = inverse_inertia_ * tau;
     xdot.tail(n) = (input_gains_ * tau).array() - damping_ * x.tail(n).array() - stiffness_ * x.segment(1, n).array();
   }
 
-  // df/dx = A + b (dtau/dx)^T: A exact (the plant is linear), dtau/dx by forward differences of the law.
+  // df/dx = A + b (dtau/dx)^T: A exact (the plant is linear), dtau/dx by forward differences of the law (and of
+  // the friction).
   void jacobian(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::MatrixXd> jac) {
     const Eigen::Index n = n_, size = 2 * (n + 1);
     jac.setZero();
@@ -71,13 +90,13 @@ class Plant {
       jac(n + 2 + i, n + 2 + i) = -damping_(i);
     }
     perturbed_ = x;
-    const double tau = torque(t, x);
+    const double tau = net_torque(t, x);
     Eigen::VectorXd& gradient = gradient_;
     gradient.resize(size);
     for (Eigen::Index j = 0; j < size; ++j) {
       const double h = 1e-7 * std::max(1.0, std::abs(x(j)));
       perturbed_(j) = x(j) + h;
-      gradient(j) = (torque(t, perturbed_) - tau) / h;
+      gradient(j) = (net_torque(t, perturbed_) - tau) / h;
       perturbed_(j) = x(j);
     }
     jac.row(n + 1) += inverse_inertia_ * gradient.transpose();
@@ -88,6 +107,10 @@ class Plant {
     SimulationSample s;
     s.time = t;
     s.torque = torque(t, x, &s.torque_saturated);
+    if (friction_.active()) {
+      s.friction_torque = friction_.torque(x, s.torque);
+      s.stuck = friction_.mode() == internal::StickSlip::Mode::stuck;
+    }
     const Eigen::Index n = n_;
     s.angle = x(0);
     s.angle_rate = x(n + 1);
@@ -107,6 +130,7 @@ class Plant {
   Eigen::ArrayXd stiffness_, damping_;
   ArmState<double> scratch_;
   Eigen::VectorXd perturbed_, gradient_;
+  internal::StickSlip friction_;
 };
 
 void validate(const ModalModel<double>& plant, const TorqueLaw& law, const ArmState<double>& initial,
@@ -141,13 +165,19 @@ SimulationResult simulate(const ModalModel<double>& plant, const TorqueLaw& law,
   if (initial.deflection_rate.size()) x0.tail(n) = initial.deflection_rate;
 
   Cvode integrator = sampling::make_integrator(system, options);
+  sampling::Restart restart;
+  if (system.friction().has_events()) {
+    // Each friction mode is smooth and ends where its margin falls through zero.
+    integrator.set_root([&system](double t, const Cvode::ConstVectorRef& x) { return system.margin(t, x); }, -1);
+    restart = [&system](double t, Eigen::VectorXd& x, bool at_root) { system.restart(t, x, at_root); };
+  }
 
   SimulationResult result;
   result.samples.reserve(sample_times.size());
-  sampling::run_sampled(integrator, x0, sample_times, options.breakpoints,
-                      [&](double t, const Eigen::Ref<const Eigen::VectorXd>& x) {
-                        result.samples.push_back(system.sample(t, x, plant));
-                      });
+  sampling::run_sampled(
+      integrator, x0, sample_times, options.breakpoints,
+      [&](double t, const Eigen::Ref<const Eigen::VectorXd>& x) { result.samples.push_back(system.sample(t, x, plant)); },
+      restart);
 
   for (const auto& s : result.samples) result.saturated_samples += s.torque_saturated ? 1 : 0;
   result.statistics = integrator.stats();

@@ -208,6 +208,8 @@ TEST_CASE("the joint friction's keys (docs/friction.md): each bad value as a fla
       {{"plan", "--static-friction", "0.15", "--stribeck-velocity", "-1"}, 2,
        {"stribeck_velocity = -1", "> 0", "--stribeck-velocity"}},
       {with_identified({"plan", "--coulomb-friction", "-1"}), 2, {"coulomb_friction = -1", "--coulomb-friction"}},
+      {{"simulate", "--plant-friction-scale", "-1"}, 2, {"--plant-friction-scale", ">= 0", "-1"}},
+      {{"simulate", "--plant-friction-scale", "nan"}, 2, {"--plant-friction-scale", "finite"}},
   };
   for (const auto& bad : usage) check_bad(bad, folder);
   // The file: exit 1, the message names the file's line (as every value of the file).

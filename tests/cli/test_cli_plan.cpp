@@ -276,3 +276,42 @@ TEST_CASE("plan --format cpp writes the plan table as a header that reads back a
   CHECK(in_double.out == flexarm::embedded::plan_table_header(paper_plan(2, 10), "flexarm_plan",
                                                               flexarm::embedded::TableScalar::float64));
 }
+
+TEST_CASE("simulate with joint friction: tau_friction and stuck after tau, the plant's friction scaled") {
+  // Coulomb friction alone (F_s = F_c): the sliding joint's friction is +-F_c exactly, and at rest stiction holds
+  // it while the holding torque is within +-F_c (docs/friction.md#the-simulator).
+  const std::vector<std::string> args = {"simulate", "--time", "1", "--settle", "0.5", "--coulomb-friction", "0.1"};
+  const auto with_scale = [&args](const char* scale) {
+    auto more = args;
+    more.insert(more.end(), {"--plant-friction-scale", scale});
+    return parse_csv(run(more).out);
+  };
+  const auto csv = parse_csv(run(args).out);
+  REQUIRE(csv.header.size() > 4);
+  CHECK(csv.header[1] == "tau");
+  CHECK(csv.header[2] == "tau_friction");
+  CHECK(csv.header[3] == "stuck");
+  CHECK(csv.header[4] == "theta");
+  REQUIRE(csv.rows.size() == 1501);
+  CHECK(csv.rows.front()[3] == "1");  // at rest under tau(0) = 0
+  const auto sliding_friction_is = [](const cli_test::Csv& table, double level) {
+    int sliding = 0, stuck = 0;
+    for (const auto& row : table.rows) {
+      const double friction = std::strtod(row[2].c_str(), nullptr), rate = std::strtod(row[7].c_str(), nullptr);
+      if (row[3] == "1") {
+        ++stuck;
+        CHECK(std::abs(friction) <= level);  // stiction holds within +-F_s
+      } else if (std::abs(rate) > 1e-9) {  // away from the rate's zeros, where a slide ends
+        ++sliding;
+        CHECK(friction == std::copysign(level, rate));  // F_c against theta_c' (a rigid joint), exactly
+      }
+    }
+    CHECK(sliding > 1000);  // the 1 s move slides forward and back as the link rings, and sticks after it
+    CHECK(stuck > 0);
+  };
+  sliding_friction_is(csv, 0.1);
+  sliding_friction_is(with_scale("2"), 0.2);
+  // No friction in the plant: the frictionless plant's columns.
+  CHECK(with_scale("0").header[2] == "theta");
+  CHECK(parse_csv(run({"simulate", "--time", "1", "--settle", "0.5"}).out).header[2] == "theta");
+}

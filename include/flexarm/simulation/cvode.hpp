@@ -40,6 +40,8 @@ class Cvode {
   using Rhs = std::function<void(double t, const ConstVectorRef& x, Eigen::Ref<Eigen::VectorXd> xdot)>;
   /// Writes df/dx (size x size, column-major as SUNDIALS' dense matrix) into jacobian.
   using Jacobian = std::function<void(double t, const ConstVectorRef& x, Eigen::Ref<Eigen::MatrixXd> jacobian)>;
+  /// g(t, x), a continuous function whose zero crossings CVODE locates (an event: a friction mode's end).
+  using Root = std::function<double(double t, const ConstVectorRef& x)>;
 
   struct Settings {
     double relative_tolerance = 1e-10;
@@ -60,6 +62,12 @@ class Cvode {
   /// Starts (or restarts, through CVodeReInit: history discarded, counters kept) at (t0, x0).
   /// SUNDIALS 6.4 has no CVodeClearStopTime: after a restart, set a stop time ahead of t0 (or none at all).
   void initialize(double t0, const ConstVectorRef& x0);
+  /// Makes CVODE locate the zero crossings of g (set before initialize()): those where g increases (direction
+  /// +1), decreases (-1) or both (0). advance() then stops at one and root_found() says so. Kept over restarts.
+  void set_root(Root g, int direction = 0);
+  /// True when the last advance() stopped at a zero of the root function (time() is there).
+  bool root_found() const noexcept { return root_found_; }
+
   /// CVODE will not step past t_stop (a discontinuity of f, or the end of the run); must lie ahead of time().
   void set_stop_time(double t_stop);
   /// Integrates to t_out (CV_NORMAL: CVODE steps past it and interpolates, unless a stop time intervenes).
@@ -86,10 +94,13 @@ class Cvode {
   int size_;
   Rhs rhs_;
   Jacobian jacobian_;
+  Root root_;
+  int root_direction_ = 0;
   Settings settings_;
   std::unique_ptr<Handles> handles_;
   double time_ = 0;
   bool initialized_ = false;
+  bool root_found_ = false;
   IntegratorStats previous_;      // counters of the segments before the last CVodeReInit
   std::exception_ptr pending_;    // an exception caught in a trampoline, rethrown after CVODE returns
   std::string last_error_;        // CVODE's last error message (captured by the error handler)

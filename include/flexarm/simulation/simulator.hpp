@@ -2,7 +2,9 @@
 /// Independent integration of the arm's equations (2)-(3) with modal damping (the paper's third remark),
 ///   J theta'' = tau,   delta_i'' + 2 zeta_i omega_i delta_i' + omega_i^2 delta_i = phi_i'(0) tau,
 /// driven by any torque law tau(t, x), by SUNDIALS CVODE. The plant is a ModalModel of its own: it may have
-/// more modes than the model a plan was made for, another stiffness, payload or damping, and any initial state.
+/// more modes than the model a plan was made for, another stiffness, payload, damping or friction, and any initial
+/// state. The plant's joint friction (ModalModel::friction()) takes its torque f off tau in both equations; with dry
+/// friction the joint sticks and slips, each mode's end located by CVODE's root finding (docs/friction.md).
 #pragma once
 
 #include <Eigen/Core>
@@ -46,6 +48,8 @@ struct SimulationSample {
   double time = 0;
   double torque = 0;                ///< tau applied (after saturation)
   bool torque_saturated = false;    ///< the law asked for more than torque_limit
+  double friction_torque = 0;       ///< the joint's friction against the drive (0 without friction)
+  bool stuck = false;               ///< the joint held at rest by stiction (docs/friction.md#the-simulator)
   double angle = 0, angle_rate = 0;  ///< theta, theta'
   double clamped_angle = 0, clamped_angle_rate = 0;  ///< theta_c = theta + sum phi_i'(0) delta_i, eq. (4)
   double motor_angle = 0, motor_angle_rate = 0;  ///< theta_m = theta + sum psi_i,R delta_i (theta_c: rigid joint)
