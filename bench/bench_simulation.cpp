@@ -1,7 +1,8 @@
 // The simulator on the paper's example (90 deg in T = 2 s, planned with n_e = 3, degree 19) over [0, 4 s]
 // with 1 kHz output, on plants of 3 and 10 modes: CVODE BDF and Adams at rtol 1e-10 (the defaults), beside a
 // fixed-step RK4 written here (the baseline a user might write), each reporting its steps and the residual it
-// finds (tail vibration energy over its peak during the move; the plan makes it ~1e-18 in exact arithmetic).
+// finds (tail vibration energy over its peak during the move; the plan makes it ~1e-18 in exact arithmetic); and
+// CVODE BDF on the 10-mode plant with joint friction, its stick and slip events included (docs/friction.md).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -54,6 +55,33 @@ void cvode(benchmark::State& state, Method method) {
   state.counters["rhs_evals"] = static_cast<double>(result.statistics.rhs_evaluations);
   state.counters["jac_evals"] = static_cast<double>(result.statistics.jacobian_evaluations);
   state.counters["tail_energy_ratio"] = energy_ratio(result, p);
+}
+
+/// The same move on the 10-mode plant with the joint friction of docs/friction.md (b = 0.02, F_c = 0.1, F_s = 0.15,
+/// v_s = 0.05): CVODE BDF with the stick and slip events, beside the frictionless BM_CvodeBdf/10. The plan does not
+/// compensate the friction here: the joint stops short and sticks, which exercises both kinds of event.
+void BM_CvodeBdfFriction(benchmark::State& state) {
+  FrictionData<double> data;
+  data.viscous = 0.02;
+  data.coulomb = 0.1;
+  data.static_friction = 0.15;
+  data.stribeck_velocity = 0.05;
+  static const ModalModel<double> p = plant(10).with_friction(JointFriction<double>(data));
+  const TorqueLaw law = feedforward_law(paper_plan());
+  const auto times = uniform_times(0, kHorizon, kSamples);
+  SimulationOptions options;
+  options.breakpoints = {kT};
+  SimulationResult result;
+  for (auto _ : state) {
+    result = simulate(p, law, {}, times, options);
+    benchmark::DoNotOptimize(result.samples.back().angle);
+  }
+  double stuck = 0;
+  for (const auto& s : result.samples) stuck += s.stuck ? 1 : 0;
+  state.counters["cvode_steps"] = static_cast<double>(result.statistics.steps);
+  state.counters["rhs_evals"] = static_cast<double>(result.statistics.rhs_evaluations);
+  state.counters["stuck_samples"] = stuck;
+  state.counters["final_angle_short"] = kFinal - result.samples.back().clamped_angle;
 }
 
 void BM_CvodeBdf(benchmark::State& state) { cvode(state, Method::bdf); }
@@ -115,4 +143,5 @@ void BM_FixedStepRk4(benchmark::State& state) {
 
 BENCHMARK(BM_CvodeBdf)->Arg(3)->Arg(10)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CvodeAdams)->Arg(3)->Arg(10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CvodeBdfFriction)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FixedStepRk4)->Args({3, 1})->Args({3, 4})->Args({10, 4})->Args({10, 16})->Unit(benchmark::kMillisecond);
