@@ -206,3 +206,41 @@ TEST_CASE("a document's comments frame its lines") {
   document.footer = {"end"};
   CHECK(write(document) == "# an arm\nlength: 0.7  # l [m]\ndamping: [0.01]\n# end\n");
 }
+
+TEST_CASE("the joint friction's keys: read into an arm and an identified model, written back, absent by default") {
+  const std::string keys =
+      "viscous_friction: 0.02\ncoulomb_friction: 0.1\nstatic_friction: 0.15\nstribeck_velocity: 0.05\n";
+  const auto same = [](const JointFriction<double>& friction) {
+    CHECK(friction.viscous() == 0.02);
+    CHECK(friction.coulomb() == 0.1);
+    CHECK(friction.static_friction() == 0.15);
+    CHECK(friction.stribeck_velocity() == 0.05);
+  };
+  const Parameters physical = parse(
+      "length: 0.7\nlinear_density: 2.975\nflexural_rigidity: 2.4507\nhub_inertia: 1.95e-3\n" + keys, "arm.yaml");
+  const auto arm = arm_parameters(physical);
+  REQUIRE(arm);
+  same(arm->friction());
+  same(arm_model(physical, 2).modal().friction());  // the arm's friction is its modal model's
+  same(arm_parameters(parse(write(parameters_of(arm->data())), "written.yaml"))->friction());
+  const Parameters identified =
+      parse("total_inertia: 0.4\nfrequencies_hz: [4, 12]\ninput_gains: [1.5, 1.2]\n" + keys, "model.yaml");
+  const ModalModel<double> model = arm_model(identified).modal();
+  same(model.friction());
+  same(arm_model(parse(write(parameters_of(model)), "written.yaml")).modal().friction());
+  // Without friction no key is written: the file of a frictionless arm is what it is without the keys.
+  CHECK(write(parameters_of(paper_arm<double>().data())).find("friction") == std::string::npos);
+  CHECK(arm_model(parse("total_inertia: 0.4\nfrequencies_hz: [4]\ninput_gains: [1.5]\n", "m.yaml")).modal().friction().is_zero());
+  // A bad value names its key and line; a breakaway peak without its Stribeck velocity names static_friction.
+  const auto bad = refusal([] {
+    arm_model(parse("total_inertia: 0.4\nfrequencies_hz: [4]\ninput_gains: [1.5]\ncoulomb_friction: -1\n", "m.yaml"));
+  });
+  CHECK(bad.first == "coulomb_friction");
+  CHECK(bad.second.find("m.yaml:4: coulomb_friction = -1 is invalid") != std::string::npos);
+  const auto peak = refusal([] {
+    arm_model(parse("total_inertia: 0.4\nfrequencies_hz: [4]\ninput_gains: [1.5]\nstatic_friction: 0.2\n", "m.yaml"));
+  });
+  CHECK(peak.first == "static_friction");
+  CHECK(peak.second.find("m.yaml:4: static_friction = 0.2 > coulomb_friction = 0 needs a stribeck_velocity > 0") !=
+        std::string::npos);
+}
