@@ -185,3 +185,26 @@ TEST_CASE("viscous friction alone: theta_c' = (tau / b) (1 - exp(-b t / J)), no 
   // The near-rigid mode (g^2 = 1e-8 of 1/J) and CVODE's rtol 1e-10 on a rate of 0.6 rad/s.
   CHECK(error < 1e-7);
 }
+
+TEST_CASE("behind an elastic joint the friction holds the motor: theta_m stays, theta_c swings on the joint") {
+  // Input gains psi_i,R (the rotor's modal angles) apart from the hub gains phi_i'(0): friction acts on
+  // theta_m' = theta' + sum psi_i,R delta_i', so a stuck joint fixes theta_m while the hub moves with the modes.
+  Eigen::VectorXd omega(1), input(1), hub(1);
+  omega << 30;
+  input << 0.2;
+  hub << 1.5;
+  FrictionData<double> friction;
+  friction.coulomb = 0.5;
+  const auto model =
+      ModalModel<double>(0.5, omega, input, std::nullopt, std::nullopt, hub).with_friction(JointFriction<double>(friction));
+  ArmState<double> initial = ArmState<double>::rest(0.0, 1);
+  initial.deflection << 1e-3;  // pull on the rotor: g omega^2 delta / M = 0.2 * 900e-3 / 2.04 ~ 0.09, within F_s
+  const auto result = simulate(model, constant(0.0), initial, uniform_times(0, 1, 200));
+  double hub_swing = 0;
+  for (const auto& s : result.samples) {
+    CHECK(s.stuck);
+    CHECK(std::abs(s.motor_angle - result.samples.front().motor_angle) < 1e-12);  // v' = 0, integrated
+    hub_swing = std::max(hub_swing, std::abs(s.clamped_angle - result.samples.front().clamped_angle));
+  }
+  CHECK(hub_swing > 1e-3);  // theta_c = theta_m + (phi - psi) delta swings by ~2 (1.5 - 0.2) 1e-3
+}
