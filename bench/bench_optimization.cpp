@@ -23,7 +23,7 @@ const ModalModel<double>& model(int n) {
   return n == 3 ? three : five;
 }
 const RestToRest<double> kMove{0, M_PI / 2, 2.0};
-const optimization::RestToRestAngles kAngles = optimization::RestToRestAngles::of(kMove);
+const Travel<double> kAngles = Travel<double>::of(kMove);
 }  // namespace
 
 static void baseline_polynomial_plan(benchmark::State& state) {
@@ -62,7 +62,7 @@ BENCHMARK(piecewise_constant_lp_400)->Unit(benchmark::kMillisecond)->Iterations(
 static void minimum_time_search(benchmark::State& state) {
   optimization::MinimumTimeOptions options;
   options.torque_limit = static_cast<double>(state.range(0));
-  options.family.intervals = 32;
+  options.search.family.intervals = 32;
   for (auto _ : state) benchmark::DoNotOptimize(optimization::minimum_time_plan(model(3), kAngles, options));
 }
 BENCHMARK(minimum_time_search)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(1);
@@ -72,10 +72,10 @@ static void robust_minimum_time_search(benchmark::State& state) {
   // the tests).
   optimization::MinimumTimeOptions options;
   options.torque_limit = static_cast<double>(state.range(0));
-  options.family.intervals = 32;
+  options.search.family.intervals = 32;
   optimization::RobustnessBand band;
   band.tolerance = optimization::unshaped_bang_bang_tolerance(model(3), options.torque_limit, 0.05);
-  options.robustness = band;
+  options.search.robustness = band;
   for (auto _ : state) benchmark::DoNotOptimize(optimization::minimum_time_plan(model(3), kAngles, options));
 }
 BENCHMARK(robust_minimum_time_search)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(1);
@@ -110,13 +110,13 @@ optimization::MinimumTimeOptions smooth_options(bool robust) {
   const optimization::CompareOptions compare;
   optimization::MinimumTimeOptions options;
   options.torque_limit = kTorqueLimit;
-  options.family = compare.family;
+  options.search.family = compare.search.family;
   if (robust) {
     optimization::RobustnessBand band;
     band.band = kBand;
     band.samples = compare.band_samples;
     band.tolerance = optimization::unshaped_bang_bang_tolerance(model(3), kTorqueLimit, kTolerance);
-    options.robustness = band;
+    options.search.robustness = band;
   }
   return options;
 }
@@ -124,13 +124,13 @@ optimization::MinimumTimeOptions smooth_options(bool robust) {
 optimization::MinimumTimeOptions steps_options(double rate, bool robust) {
   optimization::MinimumTimeOptions options;
   options.torque_limit = kTorqueLimit;
-  options.torque_family = optimization::TorqueFamily::steps;
-  options.control_rate = rate;
+  options.search.torque_family = optimization::TorqueFamily::steps;
+  options.search.control_rate = rate;
   if (robust) {
     optimization::RobustnessBand band;
     band.band = kBand;
     band.fraction = kTolerance;
-    options.robustness = band;
+    options.search.robustness = band;
   }
   return options;
 }
@@ -250,10 +250,10 @@ void side_by_side(benchmark::State& state, Problem problem, Implementation imple
       } else {
         optimization::MinimumPeakOptions options;
         if (implementation == Implementation::smooth) {
-          options.family = optimization::CompareOptions{}.family;
+          options.search.family = optimization::CompareOptions{}.search.family;
         } else {
-          options.torque_family = optimization::TorqueFamily::steps;
-          options.control_rate = 1000;
+          options.search.torque_family = optimization::TorqueFamily::steps;
+          options.search.control_rate = 1000;
         }
         const auto result = optimization::minimum_peak_plan(model(3), kMove, options);
         peak = result.peak;
@@ -327,7 +327,7 @@ static optimization::ProfileFamily smooth_family(bool refined) {
 
 static void smooth_minimum_peak(benchmark::State& state) {
   optimization::MinimumPeakOptions options;
-  options.family = smooth_family(state.range(0) == 1);
+  options.search.family = smooth_family(state.range(0) == 1);
   for (auto _ : state) {
     const auto result = optimization::minimum_peak_plan(model(3), kMove, options);
     state.counters["peak_Nm"] = result.peak;
@@ -339,8 +339,8 @@ BENCHMARK(smooth_minimum_peak)->ArgName("refined")->Arg(1)->Arg(0)->Unit(benchma
 static void smooth_minimum_time(benchmark::State& state) {
   optimization::MinimumTimeOptions options;
   options.torque_limit = 1;
-  options.family = smooth_family(state.range(0) == 1);
-  if (state.range(0) == 0) options.family.intervals = 32;  // the grid LP's documented minimum time
+  options.search.family = smooth_family(state.range(0) == 1);
+  if (state.range(0) == 0) options.search.family.intervals = 32;  // the grid LP's documented minimum time
   for (auto _ : state) {
     const auto result = optimization::minimum_time_plan(model(3), kAngles, options);
     state.counters["T_s"] = result.duration;

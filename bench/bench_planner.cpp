@@ -89,7 +89,7 @@ void state_to_state_window(benchmark::State& state) {
   const auto& model = model_with(n);
   const auto initial = flexarm::testing::vibrating_state(n);
   for (auto _ : state) {
-    auto plan = flexarm::plan_state_to_state(model, initial, flexarm::ArmState<double>::rest(1.2, n), 100.0);
+    auto plan = flexarm::plan_state_to_state(model, {initial, flexarm::ArmState<double>::rest(1.2, n), 100.0});
     benchmark::DoNotOptimize(plan.peak_torque());
   }
 }

@@ -128,17 +128,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                                       : input.ConsumeIntegralInRange(0, 10);
   const double duration = input.ConsumeBool() ? any_value(input) : input.ConsumeFloatingPointInRange(1e-3, 10.0);
   flexarm::ProfileOptions options;
-  options.degree = input.ConsumeBool() ? 0 : input.ConsumeIntegralInRange(-1, 260);
+  if (!input.ConsumeBool()) options.degree = input.ConsumeIntegralInRange(-1, 260);
   options.robust_order = input.ConsumeIntegralInRange(0, 4);
   const bool state_to_state = input.ConsumeIntegralInRange(0, 3) == 0;
   // A state-to-state plan evaluates its Hermite part by de Casteljau's algorithm, O(degree^2) per point: at degree
   // 211 a plan takes ~15 s under the sanitizers (~0.2 s in a release build): n_e <= 12 and degree <= 99 keep it fast.
   if (state_to_state) {
     modes = std::min(modes, 12);
-    options.degree = std::min(options.degree, 99);
+    if (options.degree) options.degree = std::min(*options.degree, 99);
   }
   if (std::getenv("FLEXARM_FUZZ_VERBOSE"))
-    std::fprintf(stderr, "T %.17g, degree %d, m %d, %s\n", duration, options.degree, options.robust_order,
+    std::fprintf(stderr, "T %.17g, degree %d, m %d, %s\n", duration, options.degree.value_or(0), options.robust_order,
                  state_to_state ? "state to state" : "rest to rest");
   try {
     const ModalModel<double> model = make_model(input, modes);
@@ -152,7 +152,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         return 0;
       initial = make_state(input, modes);
       final_state = make_state(input, modes);
-      plan.emplace(flexarm::plan_state_to_state(model, initial, final_state, duration, options));
+      plan.emplace(flexarm::plan_state_to_state(model, {initial, final_state, duration}, {options.degree}));
     } else {
       const flexarm::RestToRest<double> move{any_value(input), any_value(input), duration};
       initial = flexarm::ArmState<double>::rest(move.initial_angle, modes);

@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 #include <boost/math/special_functions/beta.hpp>
 #include <boost/math/special_functions/fpclassify.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,9 +39,9 @@ struct BangCoastBangOptions {
   /// Length of the coast phase (y_d'' = 0) as a fraction of T, [0, 1). 0 (the default) is the smooth bang-bang
   /// profile, the lowest peak torque for a given T; a coast trades peak torque for a lower peak speed.
   double coast = 0;
-  /// r: each transition is a step of degree 2r + 1, C^r at its ends (0: the default 2 m n_e + 1, which keeps the
-  /// torque rate continuous; at least 2 m n_e). The profile pieces have degree 2r + 3.
-  int smoothness = 0;
+  /// r: each transition is a step of degree 2r + 1, C^r at its ends (when absent, the default 2 m n_e + 1, which
+  /// keeps the torque rate continuous; at least 2 m n_e). The profile pieces have degree 2r + 3.
+  std::optional<int> smoothness;
   /// m of the robust plans (1, 2 or 3): each mode factor raised to the power m.
   int robust_order = 1;
 };
@@ -186,7 +187,7 @@ Plan<Scalar, Modes> plan_bang_coast_bang(const ModalModel<Scalar, Modes>& model,
   const int m = options.robust_order;
   detail::require(m >= 1 && m <= 3, "robust_order", m, "1, 2 or 3");
   const int n = model.modes();
-  const int r = options.smoothness == 0 ? default_bang_coast_bang_smoothness(n, m) : options.smoothness;
+  const int r = options.smoothness.value_or(default_bang_coast_bang_smoothness(n, m));
   const int lowest = 2 * m * n;
   detail::require(r >= lowest && 2 * r + 3 < kMaxCoefficients, "smoothness", r,
                   std::to_string(lowest) + " (2 m n_e, for a continuous torque) to " +

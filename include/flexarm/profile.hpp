@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,16 +21,23 @@ struct RestToRest {
   Scalar duration{1};
 };
 
-/// The profile of the design output: a symmetric polynomial of odd `degree` (0: default_degree()),
+/// The angles of a rest-to-rest move whose duration the planner chooses: the shortest under a limit
+/// (minimum_time_plan()), or each compared method its own (compare_methods()).
+template <class Scalar = double>
+struct Travel {
+  Scalar initial_angle{0};  ///< theta_i [rad]
+  Scalar final_angle{0};    ///< theta_f [rad]
+
+  static Travel of(const RestToRest<Scalar>& move) { return {move.initial_angle, move.final_angle}; }
+  Scalar travel() const { return final_angle - initial_angle; }
+  RestToRest<Scalar> with_duration(const Scalar& duration) const { return {initial_angle, final_angle, duration}; }
+};
+
+/// The profile of the design output: a symmetric polynomial of odd `degree` (default_degree() when absent),
 /// planned with each mode factor raised to `robust_order` m (1, 2 or 3).
 struct ProfileOptions {
-  int degree = 0;
+  std::optional<int> degree;
   int robust_order = 1;
-  /// For a transfer to rest (plan_state_to_state): carry the initial state by the boundary derivatives of
-  /// eq. (10) (a Hermite polynomial) instead of by its free response (state_to_state_profile.hpp). For comparison:
-  /// its window of T ends below 1 s for six modes where the free response's reaches beyond 100 s, but its table
-  /// has the polynomial's degree and one piece. A transfer to a moving final state always takes eq. (10).
-  bool hermite = false;
 };
 
 /// Zero derivatives up to order 2 m n_e + 1 at both ends: degree 4 m n_e + 3 (eq. (13) needs no more).
@@ -75,14 +83,13 @@ struct ProfileShape {
 namespace detail {
 
 /// The profile degree to use: validated against the mode count, the robust order and the evaluator's storage.
-inline int resolve_degree(const ProfileOptions& options, int modes) {
-  require(options.robust_order >= 1 && options.robust_order <= 3, "robust_order", options.robust_order,
-          "1, 2 or 3");
-  const int degree = options.degree == 0 ? default_degree(modes, options.robust_order) : options.degree;
-  const int lowest = minimum_degree(modes, options.robust_order);
+inline int resolve_degree(const std::optional<int>& requested, int robust_order, int modes) {
+  require(robust_order >= 1 && robust_order <= 3, "robust_order", robust_order, "1, 2 or 3");
+  const int degree = requested.value_or(default_degree(modes, robust_order));
+  const int lowest = minimum_degree(modes, robust_order);
   require(degree % 2 == 1 && degree >= lowest && degree < kMaxCoefficients, "degree", degree,
           "an odd degree from " + std::to_string(lowest) + " (4 m n_e + 3 with n_e = " + std::to_string(modes) +
-              ", m = " + std::to_string(options.robust_order) + ") to " + std::to_string(kMaxCoefficients - 1));
+              ", m = " + std::to_string(robust_order) + ") to " + std::to_string(kMaxCoefficients - 1));
   return degree;
 }
 

@@ -64,7 +64,7 @@ Plan<Scalar, Modes> replan(const Plan<Scalar, Modes>& plan, const Scalar& t_now,
   const Scalar duration = goal.duration ? *goal.duration : plan.duration() - t_now;
   detail::require(boost::math::isfinite(duration) && duration > 0, "duration", duration,
                   "a finite remaining time > 0 [s]");
-  return plan_state_to_state(plan.model(), measured, target, duration);
+  return plan_state_to_state(plan.model(), StateToState<Scalar, Modes>{measured, target, duration});
 }
 
 }  // namespace flexarm

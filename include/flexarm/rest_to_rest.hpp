@@ -21,7 +21,7 @@ template <class Scalar, int Modes>
 Plan<Scalar, Modes> plan_rest_to_rest(const ModalModel<Scalar, Modes>& model, const RestToRest<Scalar>& move,
                                       const ProfileOptions& options = {}) {
   detail::validate_move(model, move);
-  const int degree = detail::resolve_degree(options, model.modes());
+  const int degree = detail::resolve_degree(options.degree, options.robust_order, model.modes());
   const RestProfile<Scalar> shape((degree - 1) / 2);
   const Scalar start = move.initial_angle;
   const Scalar travel = move.final_angle - move.initial_angle;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "flexarm/arm_state.hpp"
@@ -21,6 +22,24 @@
 #include "flexarm/state_to_state_profile.hpp"
 
 namespace flexarm {
+
+/// A transfer from `initial` to `final_state` in `duration` T [s] (Sect. III).
+template <class Scalar = double, int Modes = Eigen::Dynamic>
+struct StateToState {
+  ArmState<Scalar, Modes> initial;
+  ArmState<Scalar, Modes> final_state;
+  Scalar duration{1};
+};
+
+/// The profile of a state-to-state transfer: its polynomial degree (default_degree() when absent; robust order 1).
+struct StateToStateOptions {
+  std::optional<int> degree;
+  /// For a transfer to rest: carry the initial state by the boundary derivatives of eq. (10) (a Hermite
+  /// polynomial) instead of by its free response (state_to_state_profile.hpp). For comparison: its window of T
+  /// ends below 1 s for six modes where the free response's reaches beyond 100 s, but its table has the
+  /// polynomial's degree and one piece. A transfer to a moving final state always takes eq. (10).
+  bool hermite = false;
+};
 
 namespace detail {
 
@@ -65,27 +84,27 @@ bool is_at_rest(const ArmState<Scalar, Modes>& state) {
 
 }  // namespace detail
 
-/// A state-to-state transfer in time `duration` (Sect. III). To a rest state the initial state is carried by its
+/// The transfer `move` (Sect. III). To a rest state the initial state is carried by its
 /// free response, blended out over the move (state_to_state_profile.hpp): its torque does not grow with omega_i T.
 /// Between rest states it is the rest-to-rest polynomial. To a moving final state (or with options.hermite) both
 /// states are mapped to the boundary values of y and its first 2 n_e + 1 derivatives (eq. (10)); the profile is
 /// the rest-to-rest polynomial between the two output values plus the Hermite polynomial that carries the
 /// remaining derivatives (higher ones zero up to (degree-1)/2).
-/// @throws InvalidInput for a bad state, duration, degree, or a robust order other than 1; NumericalLimit when the
+/// @throws InvalidInput for a bad state, duration or degree; NumericalLimit when the
 /// plan overflows or misses either state by more than 1e-6 of the transfer.
 template <class Scalar, int Modes>
 Plan<Scalar, Modes> plan_state_to_state(const ModalModel<Scalar, Modes>& model,
-                                        const ArmState<Scalar, Modes>& initial,
-                                        const ArmState<Scalar, Modes>& final_state, const Scalar& duration,
-                                        const ProfileOptions& options = {}) {
+                                        const StateToState<Scalar, Modes>& move,
+                                        const StateToStateOptions& options = {}) {
+  const ArmState<Scalar, Modes>& initial = move.initial;
+  const ArmState<Scalar, Modes>& final_state = move.final_state;
+  const Scalar& duration = move.duration;
   const int n = model.modes();
   detail::validate_mode_count<Modes>(n);
   detail::validate_duration(duration);
-  detail::require(options.robust_order == 1, "robust_order", options.robust_order,
-                  "1 for a state-to-state transfer");
   detail::validate_state(initial, n, "initial");
   detail::validate_state(final_state, n, "final");
-  const int degree = detail::resolve_degree(options, n);
+  const int degree = detail::resolve_degree(options.degree, 1, n);
   const int half_order = (degree - 1) / 2;
 
   if (!options.hermite && detail::is_at_rest(final_state) && !detail::is_at_rest(initial)) {

@@ -31,12 +31,11 @@ PlanResult<Scalar, Modes> try_plan_rest_to_rest(const ModalModel<Scalar, Modes>&
 /// plan_state_to_state() with a status instead of an exception.
 template <class Scalar, int Modes>
 PlanResult<Scalar, Modes> try_plan_state_to_state(const ModalModel<Scalar, Modes>& model,
-                                                  const ArmState<Scalar, Modes>& initial,
-                                                  const ArmState<Scalar, Modes>& final_state, const Scalar& duration,
-                                                  const ProfileOptions& options = {}) noexcept {
+                                                  const StateToState<Scalar, Modes>& move,
+                                                  const StateToStateOptions& options = {}) noexcept {
   return detail::plan_or_status<Scalar, Modes>(
       // cppcheck-suppress throwInNoexceptFunction
-      [&] { return plan_state_to_state(model, initial, final_state, duration, options); });
+      [&] { return plan_state_to_state(model, move, options); });
 }
 
 /// plan_bang_coast_bang() with a status instead of an exception.

@@ -141,13 +141,13 @@ class Plan(_PlanView):
 def minimum_degree(modes: int, robust_order: int = 1) -> int: ...
 def default_degree(modes: int, robust_order: int = 1) -> int: ...
 def plan_rest_to_rest(model: ModalModel, final_angle: float, duration: float, initial_angle: float = 0.0,
-                      degree: int = 0, robust_order: int = 1) -> Plan: ...
+                      degree: Optional[int] = None, robust_order: int = 1) -> Plan: ...
 def plan_state_to_state(model: ModalModel, initial: ArmState, final: ArmState, duration: float,
-                        degree: int = 0) -> Plan: ...
+                        degree: Optional[int] = None) -> Plan: ...
 def replan(plan: Plan, t_now: float, measured_state: ArmState, goal: Union[ArmState, float, None] = None,
            duration: Optional[float] = None) -> Plan: ...
 def plan_bang_coast_bang(model: ModalModel, final_angle: float, duration: float, initial_angle: float = 0.0,
-                         transition: float = 0.1, coast: float = 0.0, smoothness: int = 0,
+                         transition: float = 0.1, coast: float = 0.0, smoothness: Optional[int] = None,
                          robust_order: int = 1) -> Plan: ...
 @overload
 def plan_torque_steps(model: ModalModel, levels: ArrayLike, period: float, initial: ArmState,
@@ -205,7 +205,7 @@ def simulate(plant: ModalModel, law: Union[Plan, MinimumPeakResult, MinimumTimeR
                                            Callable[[float, ArmState], float]], times: ArrayLike,
              initial: Optional[ArmState] = None, kp: Optional[float] = None, kd: Optional[float] = None,
              relative_tolerance: float = 1e-10, absolute_tolerance: float = 1e-12, method: str = "bdf",
-             max_steps: int = 1000000, torque_limit: Optional[float] = None, max_step: float = 0.0,
+             max_steps: int = 1000000, torque_limit: Optional[float] = None, max_step_size: Optional[float] = None,
              breakpoints: Optional[ArrayLike] = None) -> Dict[str, Any]: ...
 def pd_feedforward_law(plan: Plan, plant: ModalModel, kp: float, kd: float) -> Callable[[float, ArmState], float]: ...
 def vibration_energy(plant: ModalModel, deflection: ArrayLike, deflection_rate: ArrayLike) -> float: ...
@@ -217,23 +217,24 @@ class InfeasibleLimits(RuntimeError):
 class LpError(RuntimeError): ...
 
 class ProfileFamily:
-    def __init__(self, intervals: int = 64, degree: int = 0, grid: int = 12, refinements: int = 6,
+    def __init__(self, intervals: Optional[int] = 64, degree: Optional[int] = None, grid: int = 12,
+                 refinements: int = 6,
                  grading: float = 0.0) -> None: ...
-    intervals: int
-    degree: int
+    intervals: Optional[int]
+    degree: Optional[int]
     grid: int
     refinements: int
     grading: float
 
 class RobustnessBand:
     def __init__(self, tolerance: Optional[ArrayLike] = None, band: float = 0.15, samples: int = 9,
-                 polygon: int = 12, fraction: float = 0.0) -> None: ...
+                 polygon: int = 12, fraction: Optional[float] = None) -> None: ...
     @property
     def tolerance(self) -> NDArray[np.float64]: ...
     band: float
     samples: int
     polygon: int
-    fraction: float
+    fraction: Optional[float]
 
 class MinimumPeakResult(_PlanView):
     plan: Plan
@@ -366,7 +367,8 @@ def excite(low_hz: float = 1.0, high_hz: float = 80.0, duration: float = 40.0, s
            model: Optional[ModalModel] = None) -> Excitation: ...
 def identify(t: ArrayLike, tau: ArrayLike, theta_c: ArrayLike, modes: int = 3, low_hz: float = 1.0,
              high_hz: float = 80.0, estimate: str = "automatic", period: Optional[float] = None,
-             dropped_periods: int = 1, welch_segment: int = 0, max_modes: int = 12, max_evaluations: int = 2000,
+             dropped_periods: int = 1, welch_segment: Optional[int] = None, max_modes: int = 12,
+             max_evaluations: int = 2000,
              tip_sensor: str = "none", tip: Optional[ArrayLike] = None) -> IdentifiedModel: ...
 
 # features["parameters"]

@@ -33,13 +33,13 @@ Comparison run_comparison(const ModalModel<double>& model, double final_angle, d
   }
   if (frequency_errors) options.frequency_errors = to_std_vector(*frequency_errors, "frequency_errors");
   if (curve_errors) options.curve_errors = to_std_vector(*curve_errors, "curve_errors");
-  options.torque_family = torque_family_of(family);
-  options.control_rate = control_rate;
-  options.family.intervals = intervals;
+  options.search.torque_family = torque_family_of(family);
+  options.search.control_rate = control_rate;
+  options.search.family.intervals = intervals;
   options.band = band;
   options.tolerance = tolerance;
   py::gil_scoped_release release;
-  return compare_methods(model, RestToRestAngles{initial_angle, final_angle}, options);
+  return compare_methods(model, Travel<double>{initial_angle, final_angle}, options);
 }
 
 }  // namespace

@@ -79,7 +79,7 @@ Excitation excite_with(double low_hz, double high_hz, double duration, double sa
 
 IdentifiedModel identify_with(const DoubleArray& t, const DoubleArray& tau, const DoubleArray& theta_c, int modes,
                               double low_hz, double high_hz, const std::string& estimate, std::optional<double> period,
-                              int dropped_periods, int welch_segment, int max_modes, int max_evaluations,
+                              int dropped_periods, std::optional<int> welch_segment, int max_modes, int max_evaluations,
                               const std::string& tip_sensor, const std::optional<DoubleArray>& tip) {
   IdentificationOptions options;
   options.modes = modes;
@@ -174,11 +174,11 @@ void bind_identification(py::module_& module) {
 
   module.def("identify", &identify_with, py::arg("t"), py::arg("tau"), py::arg("theta_c"), py::arg("modes") = 3,
              py::arg("low_hz") = 1.0, py::arg("high_hz") = 80.0, py::arg("estimate") = "automatic",
-             py::arg("period") = py::none(), py::arg("dropped_periods") = 1, py::arg("welch_segment") = 0,
+             py::arg("period") = py::none(), py::arg("dropped_periods") = 1, py::arg("welch_segment") = py::none(),
              py::arg("max_modes") = 12, py::arg("max_evaluations") = 2000, py::arg("tip_sensor") = "none",
              py::arg("tip") = py::none(),
              "identify(t, tau, theta_c, modes=3, low_hz=1, high_hz=80, estimate='automatic', period=None,\n"
-             "         dropped_periods=1, welch_segment=0, max_modes=12, max_evaluations=2000, tip_sensor='none',\n"
+             "         dropped_periods=1, welch_segment=None, max_modes=12, max_evaluations=2000, tip_sensor='none',\n"
              "         tip=None) -> IdentifiedModel\n\n"
              "Fits the held collocated modal model to uniformly sampled data: tau[k] held on [t_k, t_k + h),\n"
              "theta_c[k] measured at t_k. estimate: 'automatic', 'periodic', 'whole_record' or 'welch'; tip_sensor: 'none',\n"

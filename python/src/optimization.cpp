@@ -11,8 +11,8 @@ namespace {
 
 using namespace flexarm::optimization;
 
-ProfileFamily make_family(int intervals, int degree, int grid, int refinements, double grading,
-                          const std::string& method, double finest) {
+ProfileFamily make_family(std::optional<int> intervals, std::optional<int> degree, int grid, int refinements,
+                          double grading, const std::string& method, double finest) {
   ProfileFamily family;
   if (method != "grid" && method != "refined")
     throw InvalidInput("method", "method = '" + method + "' is invalid: allowed 'grid' or 'refined'");
@@ -27,7 +27,7 @@ ProfileFamily make_family(int intervals, int degree, int grid, int refinements, 
 }
 
 RobustnessBand make_band(const std::optional<DoubleArray>& tolerance, double band, int samples, int polygon,
-                         double fraction) {
+                         std::optional<double> fraction) {
   RobustnessBand robustness;
   if (tolerance) robustness.tolerance = to_std_vector(*tolerance, "tolerance");
   robustness.band = band;
@@ -71,10 +71,23 @@ std::optional<RobustnessBand> robustness_of(const std::optional<RobustnessBand>&
   RobustnessBand resolved;
   resolved.band = *band;
   resolved.fraction = *tolerance;
-  // The library reads a zero fraction as "no fraction given"; here it was given, and is out of range.
-  detail::require(*tolerance != 0, "robustness.fraction", *tolerance,
-                  "a fraction of the unshaped bang-bang's residual in (0, 1)");
   return resolved;
+}
+
+/// The options minimum_peak_plan() and minimum_time_plan() share, from their keyword arguments.
+SearchOptions search_of(const py::object& family, std::optional<double> rate_limit,
+                        const std::optional<RobustnessBand>& robustness, double control_rate,
+                        std::optional<double> band, std::optional<double> tolerance,
+                        std::optional<int> iteration_limit) {
+  const FamilyChoice choice = family_of(family);
+  SearchOptions search;
+  search.torque_family = choice.torque_family;
+  search.family = choice.spline;
+  search.control_rate = control_rate;
+  search.rate_limit = rate_limit;
+  search.robustness = robustness_of(robustness, band, tolerance);
+  search.iteration_limit = iteration_limit;
+  return search;
 }
 
 py::dict residuals_of(const MinimumPeakResult& result) {
@@ -134,17 +147,18 @@ void bind_optimization(py::module_& module) {
   });
 
   py::class_<ProfileFamily>(module, "ProfileFamily", "The B-spline family of the optimal profiles, and the LP grid.")
-      .def(py::init(&make_family), py::arg("intervals") = 64, py::arg("degree") = 0, py::arg("grid") = 12,
+      .def(py::init(&make_family), py::arg("intervals") = 64, py::arg("degree") = py::none(), py::arg("grid") = 12,
            py::arg("refinements") = 6, py::arg("grading") = 0.0, py::arg("method") = "grid",
            py::arg("finest") = 4e-3,
-           "ProfileFamily(intervals=64, degree=0, grid=12, refinements=6, grading=0.0, method='grid', finest=4e-3)\n\n"
-           "Knot intervals, spline degree (0: 2 n_e + 4), torque constraint points per interval, rounds of\n"
-           "refinement at the peaks the grid missed, and knot grading a in [0, 1): the grid LP. method='refined':\n"
+           "ProfileFamily(intervals=64, degree=None, grid=12, refinements=6, grading=0.0, method='grid', finest=4e-3)\n\n"
+           "Knot intervals (None: 64, or 96 for method='refined'), spline degree (None: 2 n_e + 4), torque\n"
+           "constraint points per interval, rounds of refinement at the peaks the grid missed, and knot grading a\n"
+           "in [0, 1): the grid LP. method='refined':\n"
            "the LP with knots crowded at the steps optimum's switches (intervals: the uniform ones beside them,\n"
-           "finest: the shortest knot interval, of T; degree 0: 2 n_e + 8) and Bernstein bounds, what\n"
+           "finest: the shortest knot interval, of T; degree None: 2 n_e + 8) and Bernstein bounds, what\n"
            "family='smooth' takes (with 96 intervals).")
       .def_readonly("intervals", &ProfileFamily::intervals, "Knot intervals.")
-      .def_readonly("degree", &ProfileFamily::degree, "Spline degree (0: 2 n_e + 4).")
+      .def_readonly("degree", &ProfileFamily::degree, "Spline degree (None: 2 n_e + 4).")
       .def_readonly("grid", &ProfileFamily::grid, "Torque constraint points per interval.")
       .def_readonly("refinements", &ProfileFamily::refinements, "Rounds of refinement.")
       .def_readonly("grading", &ProfileFamily::grading, "Knot grading a in [0, 1).");
@@ -154,8 +168,8 @@ void bind_optimization(py::module_& module) {
                              "tolerance[i] (omega_i / omega)^2 (the same fraction of that plant's own unshaped envelope) for plant "
                              "frequencies omega over omega_i (1 +- band).")
       .def(py::init(&make_band), py::arg("tolerance") = py::none(), py::arg("band") = 0.15, py::arg("samples") = 9,
-           py::arg("polygon") = 12, py::arg("fraction") = 0.0,
-           "RobustnessBand(tolerance=None, band=0.15, samples=9, polygon=12, fraction=0.0)\n\n"
+           py::arg("polygon") = 12, py::arg("fraction") = py::none(),
+           "RobustnessBand(tolerance=None, band=0.15, samples=9, polygon=12, fraction=None)\n\n"
            "tolerance: one per mode at its nominal frequency, in the units of delta_i (see\n"
            "unshaped_bang_bang_tolerance()); without it,\n"
            "fraction V in (0, 1) sets it to V x the unshaped rigid bang-bang's envelope (band then in (0, 0.5]).")
@@ -165,7 +179,7 @@ void bind_optimization(py::module_& module) {
       .def_readonly("samples", &RobustnessBand::samples, "Frequencies sampled per band.")
       .def_readonly("polygon", &RobustnessBand::polygon, "Sides of the bounding polygon.")
       .def_readonly("fraction", &RobustnessBand::fraction,
-                    "Without tolerance: V x the unshaped bang-bang's envelope (0: not used).");
+                    "Without tolerance: V x the unshaped bang-bang's envelope (None: not used).");
 
   module.def(
       "unshaped_bang_bang_tolerance",
@@ -220,15 +234,9 @@ void bind_optimization(py::module_& module) {
          const py::object& family, std::optional<double> rate_limit, std::optional<double> torque_limit,
          const std::optional<RobustnessBand>& robustness, double control_rate, std::optional<double> band,
          std::optional<double> tolerance, std::optional<int> iteration_limit) {
-        const FamilyChoice choice = family_of(family);
         MinimumPeakOptions options;
-        options.iteration_limit = iteration_limit;
-        options.torque_family = choice.torque_family;
-        options.family = choice.spline;
-        options.control_rate = control_rate;
-        options.rate_limit = rate_limit;
+        options.search = search_of(family, rate_limit, robustness, control_rate, band, tolerance, iteration_limit);
         options.torque_limit = torque_limit;
-        options.robustness = robustness_of(robustness, band, tolerance);
         py::gil_scoped_release release;
         return minimum_peak_plan(model, rest_to_rest(initial_angle, final_angle, duration), options);
       },
@@ -255,19 +263,13 @@ void bind_optimization(py::module_& module) {
          std::optional<double> rate_limit, const std::optional<RobustnessBand>& robustness, const py::object& family,
          double relative_tolerance, double longest, double control_rate, std::optional<double> band,
          std::optional<double> tolerance, std::optional<int> iteration_limit) {
-        const FamilyChoice choice = family_of(family);
         MinimumTimeOptions options;
-        options.iteration_limit = iteration_limit;
         options.torque_limit = torque_limit;
-        options.torque_family = choice.torque_family;
-        options.family = choice.spline;
-        options.control_rate = control_rate;
-        options.rate_limit = rate_limit;
-        options.robustness = robustness_of(robustness, band, tolerance);
+        options.search = search_of(family, rate_limit, robustness, control_rate, band, tolerance, iteration_limit);
         options.relative_tolerance = relative_tolerance;
         options.longest = longest;
         py::gil_scoped_release release;
-        return minimum_time_plan(model, RestToRestAngles{initial_angle, final_angle}, options);
+        return minimum_time_plan(model, Travel<double>{initial_angle, final_angle}, options);
       },
       py::arg("model"), py::arg("final_angle"), py::arg("torque_limit"), py::arg("initial_angle") = 0.0,
       py::arg("rate_limit") = py::none(), py::arg("robustness") = py::none(), py::arg("family") = "smooth",

@@ -209,32 +209,34 @@ void bind_plan(py::module_& module) {
 
   module.def(
       "plan_rest_to_rest",
-      [](const ModalModel<double>& model, double final_angle, double duration, double initial_angle, int degree,
-         int robust_order) {
+      [](const ModalModel<double>& model, double final_angle, double duration, double initial_angle,
+         std::optional<int> degree, int robust_order) {
         ProfileOptions options;
         options.degree = degree;
         options.robust_order = robust_order;
         return plan_rest_to_rest(model, rest_to_rest(initial_angle, final_angle, duration), options);
       },
       py::arg("model"), py::arg("final_angle"), py::arg("duration"), py::arg("initial_angle") = 0.0,
-      py::arg("degree") = 0, py::arg("robust_order") = 1,
-      "plan_rest_to_rest(model, final_angle, duration, initial_angle=0.0, degree=0, robust_order=1) -> Plan\n\n"
+      py::arg("degree") = py::none(), py::arg("robust_order") = 1,
+      "plan_rest_to_rest(model, final_angle, duration, initial_angle=0.0, degree=None, robust_order=1) -> Plan\n\n"
       "The paper's rest-to-rest plan (Sect. III, eq. (13)) from initial_angle to final_angle [rad] in duration T "
-      "[s]:\nthe design output follows a symmetric polynomial of odd `degree` (0: default_degree()), each mode "
+      "[s]:\nthe design output follows a symmetric polynomial of odd `degree` (None: default_degree()), each mode "
       "factor raised\nto robust_order m (1, 2 or 3). Raises InvalidInput for a bad duration, angle, degree or "
       "robust order;\nNumericalLimit when the plan cannot be computed accurately in double.");
 
   module.def(
       "plan_state_to_state",
       [](const ModalModel<double>& model, const State& initial, const State& final_state, double duration,
-         int degree) {
-        ProfileOptions options;
+         std::optional<int> degree) {
+        StateToStateOptions options;
         options.degree = degree;
-        return plan_state_to_state(model, with_modes(initial, model.modes()), with_modes(final_state, model.modes()),
-                                   duration, options);
+        return plan_state_to_state(
+            model,
+            StateToState<double>{with_modes(initial, model.modes()), with_modes(final_state, model.modes()), duration},
+            options);
       },
-      py::arg("model"), py::arg("initial"), py::arg("final"), py::arg("duration"), py::arg("degree") = 0,
-      "plan_state_to_state(model, initial, final, duration, degree=0) -> Plan\n\n"
+      py::arg("model"), py::arg("initial"), py::arg("final"), py::arg("duration"), py::arg("degree") = py::none(),
+      "plan_state_to_state(model, initial, final, duration, degree=None) -> Plan\n\n"
       "A transfer between two ArmStates in duration T [s] (Sect. III). To a rest state the initial state is\n"
       "carried by its free response (docs/state_to_state.md); to a moving one by eq. (10). Raises InvalidInput for a bad\n"
       "state, duration or degree; NumericalLimit when the plan misses either state by more than 1e-6 of the move.");
@@ -267,7 +269,7 @@ void bind_plan(py::module_& module) {
   module.def(
       "plan_bang_coast_bang",
       [](const ModalModel<double>& model, double final_angle, double duration, double initial_angle,
-         double transition, double coast, int smoothness, int robust_order) {
+         double transition, double coast, std::optional<int> smoothness, int robust_order) {
         BangCoastBangOptions options;
         options.transition = transition;
         options.coast = coast;
@@ -276,9 +278,10 @@ void bind_plan(py::module_& module) {
         return plan_bang_coast_bang(model, rest_to_rest(initial_angle, final_angle, duration), options);
       },
       py::arg("model"), py::arg("final_angle"), py::arg("duration"), py::arg("initial_angle") = 0.0,
-      py::arg("transition") = 0.1, py::arg("coast") = 0.0, py::arg("smoothness") = 0, py::arg("robust_order") = 1,
+      py::arg("transition") = 0.1, py::arg("coast") = 0.0, py::arg("smoothness") = py::none(),
+      py::arg("robust_order") = 1,
       "plan_bang_coast_bang(model, final_angle, duration, initial_angle=0.0, transition=0.1, coast=0.0,\n"
-      "                     smoothness=0, robust_order=1) -> Plan\n\n"
+      "                     smoothness=None, robust_order=1) -> Plan\n\n"
       "The rest-to-rest plan whose design-output acceleration is shaped accelerate / (coast) / decelerate (the\n"
       "paper's remark at the end of Sect. III): four smooth transitions of `transition` T each, a coast of "
       "`coast` T.\nRaises InvalidInput for a shape out of range, NumericalLimit as plan_rest_to_rest().");

@@ -55,14 +55,14 @@ py::dict simulate_with(const ModalModel<double>& plant, py::object law, const Do
                        const std::optional<ArmState<double>>& initial, std::optional<double> kp,
                        std::optional<double> kd, double relative_tolerance, double absolute_tolerance,
                        const std::string& method, long max_steps, std::optional<double> torque_limit,
-                       double max_step, const std::optional<DoubleArray>& breakpoints) {
+                       std::optional<double> max_step_size, const std::optional<DoubleArray>& breakpoints) {
   simulation::SimulationOptions options;
   options.relative_tolerance = relative_tolerance;
   options.absolute_tolerance = absolute_tolerance;
   options.method = method_of(method);
   options.max_steps = max_steps;
   options.torque_limit = torque_limit;
-  options.max_step = max_step;
+  options.max_step_size = max_step_size;
   if (breakpoints) options.breakpoints = to_std_vector(*breakpoints, "breakpoints");
   if (kp.has_value() != kd.has_value())
     throw InvalidInput(kp ? "kd" : "kp", "kp and kd set the joint PD law of eq. (15): give both or neither");
@@ -110,11 +110,12 @@ void bind_simulation(py::module_& module) {
   module.def("simulate", &simulate_with, py::arg("plant"), py::arg("law"), py::arg("times"),
              py::arg("initial") = py::none(), py::arg("kp") = py::none(), py::arg("kd") = py::none(),
              py::arg("relative_tolerance") = 1e-10, py::arg("absolute_tolerance") = 1e-12, py::arg("method") = "bdf",
-             py::arg("max_steps") = 1'000'000L, py::arg("torque_limit") = py::none(), py::arg("max_step") = 0.0,
+             py::arg("max_steps") = 1'000'000L, py::arg("torque_limit") = py::none(),
+             py::arg("max_step_size") = py::none(),
              py::arg("breakpoints") = py::none(),
              "simulate(plant, law, times, initial=None, kp=None, kd=None, relative_tolerance=1e-10,\n"
-             "         absolute_tolerance=1e-12, method='bdf', max_steps=1000000, torque_limit=None, max_step=0.0,\n"
-             "         breakpoints=None) -> dict\n\n"
+             "         absolute_tolerance=1e-12, method='bdf', max_steps=1000000, torque_limit=None,\n"
+             "         max_step_size=None, breakpoints=None) -> dict\n\n"
              "Integrates eqs. (2)-(3) of the `plant` (a ModalModel: any modes, stiffness, damping) with CVODE and\n"
              "reports it at each of `times` (strictly increasing, from the initial time). `law` is a Plan or an\n"
              "optimal result carrying one (its torque tau_d(t); with kp and kd the joint PD with feedforward of\n"

@@ -40,7 +40,7 @@ struct PlanOptions {
   double to_deg = 90;    ///< theta_f [deg]
   std::vector<double> from_angles, to_angles;  ///< --from, --to as given: one angle a joint [deg] (one_link_angles)
   bool linearized = false;  ///< --linearized: a two-link plan on the arm linearised at the mid elbow angle
-  int degree = 0;        ///< 0: 4 m n_e + 7
+  std::optional<int> degree;  ///< when absent: 4 m n_e + 7
   int robust = 1;        ///< m
   double rate = 1000;    ///< [Hz]
   BoundaryFlags from, to;  ///< non-rest boundary states (a state-to-state plan)

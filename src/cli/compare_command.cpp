@@ -165,10 +165,10 @@ void run_compare(const CommonOptions& common, const CompareCommandOptions& optio
     compare.duration = *options.time;
   else
     compare.torque_limit = options.torque_limit.value_or(1.0);
-  compare.family.intervals = options.intervals;
+  compare.search.family.intervals = options.intervals;
   compare.band = options.band;
-  if (options.family == "steps") compare.torque_family = opt::TorqueFamily::steps;
-  compare.control_rate = options.rate;
+  if (options.family == "steps") compare.search.torque_family = opt::TorqueFamily::steps;
+  compare.search.control_rate = options.rate;
   compare.tolerance = options.tolerance;
   if (!options.methods.empty()) {
     compare.methods.clear();
@@ -180,7 +180,7 @@ void run_compare(const CommonOptions& common, const CompareCommandOptions& optio
   }
   opt::Comparison comparison;
   try {
-    const opt::RestToRestAngles angles{options.from_deg * kDegree, options.to_deg * kDegree};
+    const Travel<double> angles{options.from_deg * kDegree, options.to_deg * kDegree};
     comparison = opt::compare_methods(model.modal(), angles, compare);
   } catch (const InvalidInput& error) {
     throw UsageError(error.what());

@@ -55,7 +55,7 @@ void check_optimal_flags(const PlanOptions& options) {
   if (options.iteration_limit && options.family.value_or("steps") != "steps")
     throw UsageError("--iteration-limit applies only to --family steps");
   const std::string profile = "--profile " + options.profile;
-  if (options.degree != 0 || options.robust != 1 || options.from.any() || options.to.any())
+  if (options.degree || options.robust != 1 || options.from.any() || options.to.any())
     throw UsageError(profile + " plans rest-to-rest moves: --degree, --robust and --from-*/--to-* do not apply"
                                " (for robustness: --band and --tolerance)");
   if (options.profile == "min-time") {
@@ -81,14 +81,17 @@ Plan<double> make_optimal_plan(const ModalModel<double>& model, const PlanOption
   namespace opt = flexarm::optimization;
   const auto start = std::chrono::steady_clock::now();
   const bool steps = options.family.value_or("steps") == "steps";
-  const opt::TorqueFamily family = steps ? opt::TorqueFamily::steps : opt::TorqueFamily::smooth;
-  std::optional<opt::RobustnessBand> robustness;
+  opt::SearchOptions search;
+  search.torque_family = steps ? opt::TorqueFamily::steps : opt::TorqueFamily::smooth;
+  search.control_rate = options.rate;
+  search.rate_limit = options.rate_limit;
+  search.iteration_limit = options.iteration_limit;
   if (options.band) {
-    robustness.emplace();
-    robustness->band = *options.band;
-    robustness->fraction = *options.tolerance;
+    search.robustness.emplace();
+    search.robustness->band = *options.band;
+    search.robustness->fraction = *options.tolerance;
   }
-  const opt::RestToRestAngles angles{options.from_deg * kDegree, options.to_deg * kDegree};
+  const Travel<double> angles{options.from_deg * kDegree, options.to_deg * kDegree};
   report.profile = options.profile;
   report.family = steps ? "steps" : "smooth";
   report.control_rate = steps ? options.rate : 0;
@@ -99,25 +102,17 @@ Plan<double> make_optimal_plan(const ModalModel<double>& model, const PlanOption
   try {
     opt::MinimumPeakResult best = [&] {
       if (options.profile == "min-peak") {
-        opt::MinimumPeakOptions search;
-        search.torque_family = family;
-        search.control_rate = options.rate;
-        search.rate_limit = options.rate_limit;
-        search.torque_limit = options.torque_limit;
-        search.robustness = robustness;
-        search.iteration_limit = options.iteration_limit;
-        opt::MinimumPeakResult found = opt::minimum_peak_plan(model, angles.with_duration(options.time), search);
+        opt::MinimumPeakOptions lowest;
+        lowest.search = search;
+        lowest.torque_limit = options.torque_limit;
+        opt::MinimumPeakResult found = opt::minimum_peak_plan(model, angles.with_duration(options.time), lowest);
         report.lp_solves = found.lp_solves;
         return found;
       }
-      opt::MinimumTimeOptions search;
-      search.torque_limit = *options.torque_limit;
-      search.torque_family = family;
-      search.control_rate = options.rate;
-      search.rate_limit = options.rate_limit;
-      search.robustness = robustness;
-      search.iteration_limit = options.iteration_limit;
-      opt::MinimumTimeResult found = opt::minimum_time_plan(model, angles, search);
+      opt::MinimumTimeOptions shortest;
+      shortest.torque_limit = *options.torque_limit;
+      shortest.search = search;
+      opt::MinimumTimeResult found = opt::minimum_time_plan(model, angles, shortest);
       report.rigid_time = found.rigid_time;
       report.lp_solves = found.lp_solves;
       return found.best;

@@ -54,11 +54,13 @@ Plan<double> make_plan(const ModalModel<double>& model, const PlanOptions& optio
   check_optimal_flags(options);
   if (options.profile != "bang-coast-bang" && options.shape_given)
     throw UsageError("--transition and --coast shape a bang-coast-bang profile: add --profile bang-coast-bang");
-  if (options.profile == "bang-coast-bang" && (options.degree != 0 || options.from.any() || options.to.any()))
+  if (options.profile == "bang-coast-bang" && (options.degree || options.from.any() || options.to.any()))
     throw UsageError("--profile bang-coast-bang plans rest-to-rest moves: --degree and --from-*/--to-* do not apply");
   ProfileOptions profile;
   profile.degree = options.degree;
   profile.robust_order = options.robust;
+  StateToStateOptions transfer;
+  transfer.degree = options.degree;
   try {
     if (is_optimal_profile(options.profile)) {
       OptimalReport report;
@@ -68,8 +70,12 @@ Plan<double> make_plan(const ModalModel<double>& model, const PlanOptions& optio
     }
     if (options.from.any() || options.to.any()) {
       const int n = model.modes();
-      return plan_state_to_state(model, boundary(options.from, options.from_deg, n, "from"),
-                                 boundary(options.to, options.to_deg, n, "to"), options.time, profile);
+      // A state-to-state transfer has robust order 1.
+      detail::require(options.robust == 1, "robust_order", options.robust, "1 for a state-to-state transfer");
+      return plan_state_to_state(model,
+                                 StateToState<double>{boundary(options.from, options.from_deg, n, "from"),
+                                                      boundary(options.to, options.to_deg, n, "to"), options.time},
+                                 transfer);
     }
     RestToRest<double> move;
     move.initial_angle = options.from_deg * kDegree;

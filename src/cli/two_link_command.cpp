@@ -35,7 +35,7 @@ void check_plan_flags(const CommonOptions& common, const PlanOptions& options) {
     throw UsageError(flag_of_key(common.overrides.begin()->first) +
                      " sets a one-link key; a two-link file's values are "
                      "set in its links: entries");
-  refuse(options.degree != 0, "--degree");
+  refuse(options.degree.has_value(), "--degree");
   refuse(options.robust != 1, "--robust");
   refuse(options.profile != "polynomial", "--profile");
   refuse(options.shape_given, "--transition/--coast");

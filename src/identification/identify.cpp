@@ -90,7 +90,7 @@ detail::LineSpectrum spectrum_of(const detail::Record& record, std::size_t sampl
             ">= the line spacing 1 / duration = " + format_value(1 / (static_cast<double>(samples) * h)) + " Hz");
     return detail::whole_record_spectrum(record, options.low_hz, options.high_hz);
   }
-  const int segment = options.welch_segment > 0 ? options.welch_segment : static_cast<int>(2 * samples / 9);
+  const int segment = options.welch_segment.value_or(static_cast<int>(2 * samples / 9));
   require(segment >= 16 && static_cast<std::size_t>(segment) <= samples / 2, "welch_segment", segment,
           "16 to " + std::to_string(samples / 2) + " samples (at least 3 segments)");
   require(options.low_hz >= 1 / (segment * h) * (1 - 1e-9), "low_hz", options.low_hz,

@@ -138,7 +138,7 @@ double residual_percent(const ModalModel<double>& model, const std::function<dou
   return 100 * residual_fraction(model, Sampled(torque, duration, breaks), reference_torque, frequency_error);
 }
 
-Comparison compare_methods(const ModalModel<double>& model, const RestToRestAngles& move,
+Comparison compare_methods(const ModalModel<double>& model, const Travel<double>& move,
                            const CompareOptions& options) {
   internal::validate_angles(model, move);
   if (options.torque_limit.has_value() == options.duration.has_value())
@@ -179,29 +179,30 @@ Comparison compare_methods(const ModalModel<double>& model, const RestToRestAngl
   band.samples = options.band_samples;
   band.tolerance = unshaped_bang_bang_tolerance(model, reference, options.tolerance);
 
-  // The LP result, shared by minimum peak and minimum time (the same problem seen from either side).
+  // The optimised methods' LP: the shortest move under tau_max, or the lowest peak at T (the same problem seen
+  // from either side), under options.search with `robustness` in place of its own.
+  auto optimise = [&](const std::optional<RobustnessBand>& robustness, int& solves) -> MinimumPeakResult {
+    SearchOptions search = options.search;
+    search.robustness = robustness;
+    if (comparison.given_torque) {
+      MinimumTimeOptions shortest;
+      shortest.torque_limit = comparison.torque_limit;
+      shortest.search = search;
+      MinimumTimeResult result = minimum_time_plan(model, move, shortest);
+      solves = result.lp_solves;
+      return std::move(result.best);
+    }
+    MinimumPeakOptions lowest;
+    lowest.search = search;
+    MinimumPeakResult result = minimum_peak_plan(model, move.with_duration(comparison.duration), lowest);
+    solves = result.lp_solves;
+    return result;
+  };
+  // The plain LP result, shared by minimum peak and minimum time.
   std::optional<MinimumPeakResult> optimum;
   int optimum_solves = 0;
   auto plain_optimum = [&]() -> const MinimumPeakResult& {
-    if (!optimum) {
-      if (comparison.given_torque) {
-        MinimumTimeOptions search;
-        search.torque_limit = comparison.torque_limit;
-        search.family = options.family;
-        search.torque_family = options.torque_family;
-        search.control_rate = options.control_rate;
-        const MinimumTimeResult result = minimum_time_plan(model, move, search);
-        optimum = result.best;
-        optimum_solves = result.lp_solves;
-      } else {
-        MinimumPeakOptions lp;
-        lp.family = options.family;
-        lp.torque_family = options.torque_family;
-        lp.control_rate = options.control_rate;
-        optimum = minimum_peak_plan(model, move.with_duration(comparison.duration), lp);
-        optimum_solves = optimum->lp_solves;
-      }
-    }
+    if (!optimum) optimum = optimise(std::nullopt, optimum_solves);
     return *optimum;
   };
 
@@ -213,8 +214,8 @@ Comparison compare_methods(const ModalModel<double>& model, const RestToRestAngl
     row.label = method_label(method, n);
     const bool optimised = method == ComparedMethod::minimum_peak || method == ComparedMethod::minimum_time ||
                            method == ComparedMethod::robust_minimum_time;
-    if (optimised && options.torque_family == TorqueFamily::steps)
-      row.label += ", steps at " + detail::format_value(options.control_rate) + " Hz";
+    if (optimised && options.search.torque_family == TorqueFamily::steps)
+      row.label += ", steps at " + detail::format_value(options.search.control_rate) + " Hz";
     std::optional<Plan<double>> plan;
     std::optional<PiecewiseConstantTorque<double>> shaped;
     auto fixed_shape = [&](auto make) {
@@ -232,7 +233,9 @@ Comparison compare_methods(const ModalModel<double>& model, const RestToRestAngl
             [&](double T) { return plan_rest_to_rest(model, move.with_duration(T), ProfileOptions{4 * n + 5, 1}); });
         break;
       case ComparedMethod::robust_polynomial:
-        fixed_shape([&](double T) { return plan_rest_to_rest(model, move.with_duration(T), ProfileOptions{0, 2}); });
+        fixed_shape([&](double T) {
+          return plan_rest_to_rest(model, move.with_duration(T), ProfileOptions{std::nullopt, 2});
+        });
         break;
       case ComparedMethod::bang_coast_bang:
         fixed_shape(
@@ -246,26 +249,7 @@ Comparison compare_methods(const ModalModel<double>& model, const RestToRestAngl
         break;
       }
       case ComparedMethod::robust_minimum_time:
-        if (comparison.given_torque) {
-          MinimumTimeOptions search;
-          search.torque_limit = comparison.torque_limit;
-          search.family = options.family;
-          search.torque_family = options.torque_family;
-          search.control_rate = options.control_rate;
-          search.robustness = band;
-          const MinimumTimeResult result = minimum_time_plan(model, move, search);
-          plan = result.best.plan;
-          row.lp_solves = result.lp_solves;
-        } else {
-          MinimumPeakOptions lp;
-          lp.family = options.family;
-          lp.torque_family = options.torque_family;
-          lp.control_rate = options.control_rate;
-          lp.robustness = band;
-          const MinimumPeakResult result = minimum_peak_plan(model, move.with_duration(comparison.duration), lp);
-          plan = result.plan;
-          row.lp_solves = result.lp_solves;
-        }
+        plan = optimise(band, row.lp_solves).plan;
         break;
       case ComparedMethod::zv:
       case ComparedMethod::zvd:
@@ -313,7 +297,7 @@ Comparison compare_methods(const ModalModel<double>& model, const RestToRestAngl
   return comparison;
 }
 
-MatchedRobustness matched_robustness(const ModalModel<double>& model, const RestToRestAngles& move,
+MatchedRobustness matched_robustness(const ModalModel<double>& model, const Travel<double>& move,
                                      double torque_limit, ShaperType shaper, const ProfileFamily& family,
                                      double tolerance, int band_samples) {
   internal::validate_angles(model, move);
@@ -337,8 +321,8 @@ MatchedRobustness matched_robustness(const ModalModel<double>& model, const Rest
   band.tolerance = unshaped_bang_bang_tolerance(model, torque_limit, tolerance);
   MinimumTimeOptions search;
   search.torque_limit = torque_limit;
-  search.family = family;
-  search.robustness = band;
+  search.search.family = family;
+  search.search.robustness = band;
   const MinimumTimeResult result = minimum_time_plan(model, move, search);
   matched.robust_duration = result.duration;
   matched.lp_solves = result.lp_solves;

@@ -195,9 +195,9 @@ PeakRows build_rows(const SplineProblem& problem, const ModalModel<double>& mode
   points.push_back(1);
 
   PeakRows rows;
-  if (options.rate_limit) {
+  if (options.search.rate_limit) {
     const double J = model.total_inertia();
-    const double limit = *options.rate_limit * T * T * T / (J * std::abs(travel));  // on d tau~ / dx
+    const double limit = *options.search.rate_limit * T * T * T / (J * std::abs(travel));  // on d tau~ / dx
     for (const double x : points) rows.add_other(problem, problem.row(x, 1), -limit, limit);
   }
   if (band) band->add_initial(rows);
@@ -243,23 +243,23 @@ Plan<double> plan_from(const ModalModel<double>& model, const RestToRest<double>
 
 NormalisedOptimum solve_normalised(const ModalModel<double>& model, double T, double travel,
                                    const MinimumPeakOptions& options) {
-  const FamilySize size = resolve_family(options.family, model.modes());
-  if (options.family.method == SmoothMethod::refined) return solve_refined(model, T, travel, options);
-  const SplineProblem problem(model, T, size.degree, options.family);
+  const FamilySize size = resolve_family(options.search.family, model.modes());
+  if (options.search.family.method == SmoothMethod::refined) return solve_refined(model, T, travel, options);
+  const SplineProblem problem(model, T, size.degree, options.search.family);
   const int F = problem.free();
   std::optional<BandConstraints> band;
-  if (options.robustness) band.emplace(problem, model, T, travel, *options.robustness);
+  if (options.search.robustness) band.emplace(problem, model, T, travel, *options.search.robustness);
   PeakRows rows = build_rows(problem, model, T, travel, options, size.grid, band);
 
   NormalisedOptimum optimum;
-  for (int round = 0; round <= options.family.refinements; ++round) {
+  for (int round = 0; round <= options.search.family.refinements; ++round) {
     const LinearProgram lp = rows.program(F);
     const LpSolution solution = solve(lp);
     ++optimum.solves;
     optimum.grid_points = static_cast<int>(rows.torque.size());
     if (solution.status == LpStatus::infeasible) {
       optimum.feasible = false;
-      optimum.why = options.robustness ? (options.rate_limit ? "the rate limit and the robustness band"
+      optimum.why = options.search.robustness ? (options.search.rate_limit ? "the rate limit and the robustness band"
                                                              : "the robustness band and tolerance")
                                        : "the rate limit";
       return optimum;
@@ -271,7 +271,7 @@ NormalisedOptimum solve_normalised(const ModalModel<double>& model, double T, do
     optimum.controls = problem.controls_from(solution.x.head(F));
     optimum.bound = solution.x(F);
     optimum.peak = optimum.bound;
-    if (round == options.family.refinements) break;
+    if (round == options.search.family.refinements) break;
     int added = refine_grid(problem, optimum, size.grid, rows);
     if (band) added += band->refine(optimum.controls, rows);
     if (added == 0) break;
@@ -314,38 +314,38 @@ std::vector<double> unshaped_bang_bang_tolerance(const ModalModel<double>& model
 MinimumPeakResult minimum_peak_plan(const ModalModel<double>& model, const RestToRest<double>& move,
                                     const MinimumPeakOptions& requested) {
   detail::validate_move(model, move);
-  internal::validate_limit(requested.rate_limit, "rate_limit", "N m/s");
+  internal::validate_limit(requested.search.rate_limit, "rate_limit", "N m/s");
   internal::validate_limit(requested.torque_limit, "torque_limit", "N m");
   const double travel = move.final_angle - move.initial_angle;
   const double floor = 4 * model.total_inertia() * std::abs(travel) / (move.duration * move.duration);
   MinimumPeakOptions options = requested;
-  if (options.robustness)
-    options.robustness = internal::resolve_band(*options.robustness, model, travel == 0 ? 1.0 : floor);
-  if (options.torque_family == TorqueFamily::steps) {
-    internal::validate_control_rate(options.control_rate, model);
+  if (options.search.robustness)
+    options.search.robustness =
+        internal::resolve_band(*options.search.robustness, model, travel == 0 ? 1.0 : floor);
+  if (options.search.torque_family == TorqueFamily::steps) {
+    internal::validate_control_rate(options.search.control_rate, model);
     return internal::minimum_peak_steps(model, move, options);
   }
-  options.family = internal::effective_family(options.family, options.rate_limit, options.robustness);
-  const internal::FamilySize size = internal::resolve_family(options.family, model.modes());
+  SearchOptions& search = options.search;
+  search.family = internal::effective_family(search.family, search.rate_limit, search.robustness);
+  const internal::FamilySize size = internal::resolve_family(options.search.family, model.modes());
   if (travel == 0) {
     internal::NormalisedOptimum still;
     still.feasible = true;
-    still.controls = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(family_breakpoints(options.family).size()) - 1 +
-                                           size.degree);
-    return internal::result_from(model, move, still, options.family);
+    still.controls =
+        Eigen::VectorXd::Zero(static_cast<Eigen::Index>(family_breakpoints(search.family).size()) - 1 + size.degree);
+    return internal::result_from(model, move, still, options.search.family);
   }
   const internal::NormalisedOptimum optimum = internal::solve_normalised(model, move.duration, travel, options);
   auto smallest = [&]() -> std::optional<double> {
-    if (!options.torque_limit && !options.rate_limit) return std::nullopt;
-    MinimumTimeOptions search;
+    if (!options.torque_limit && !options.search.rate_limit) return std::nullopt;
+    MinimumTimeOptions shortest;
     // Without a torque limit (a rate limit alone), one far above the rigid floor at the requested T.
-    search.torque_limit = options.torque_limit.value_or(
+    shortest.torque_limit = options.torque_limit.value_or(
         100 * 4 * model.total_inertia() * std::abs(travel) / (move.duration * move.duration));
-    search.rate_limit = options.rate_limit;
-    search.robustness = options.robustness;
-    search.family = options.family;
+    shortest.search = options.search;
     try {
-      return minimum_time_plan(model, RestToRestAngles::of(move), search).duration;
+      return minimum_time_plan(model, Travel<double>::of(move), shortest).duration;
     } catch (const InfeasibleLimits&) {
       return std::nullopt;
     }
@@ -358,7 +358,7 @@ MinimumPeakResult minimum_peak_plan(const ModalModel<double>& model, const RestT
                                   : std::string(" at any duration")),
                            T);
   }
-  MinimumPeakResult result = internal::result_from(model, move, optimum, options.family);
+  MinimumPeakResult result = internal::result_from(model, move, optimum, options.search.family);
   result.reference_torque = floor;
   result.residuals = internal::plan_residuals(model, result.plan, floor);
   if (options.torque_limit && result.peak > *options.torque_limit) {

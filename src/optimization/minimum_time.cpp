@@ -12,7 +12,7 @@
 
 namespace flexarm::optimization {
 
-MinimumTimeResult minimum_time_plan(const ModalModel<double>& model, const RestToRestAngles& move,
+MinimumTimeResult minimum_time_plan(const ModalModel<double>& model, const Travel<double>& move,
                                     const MinimumTimeOptions& requested) {
   MinimumTimeOptions options = requested;
   detail::require(std::isfinite(options.torque_limit) && options.torque_limit > 0, "torque_limit",
@@ -21,22 +21,21 @@ MinimumTimeResult minimum_time_plan(const ModalModel<double>& model, const RestT
   detail::require(std::isfinite(options.relative_tolerance) && options.relative_tolerance >= 1e-9 &&
                       options.relative_tolerance < 0.5,
                   "relative_tolerance", options.relative_tolerance, "1e-9 to 0.5");
-  internal::validate_limit(options.rate_limit, "rate_limit", "N m/s");
-  if (options.robustness)
-    options.robustness = internal::resolve_band(*options.robustness, model, options.torque_limit);
-  if (options.torque_family == TorqueFamily::steps) {
-    internal::validate_control_rate(options.control_rate, model);
+  internal::validate_limit(options.search.rate_limit, "rate_limit", "N m/s");
+  if (options.search.robustness)
+    options.search.robustness = internal::resolve_band(*options.search.robustness, model, options.torque_limit);
+  if (options.search.torque_family == TorqueFamily::steps) {
+    internal::validate_control_rate(options.search.control_rate, model);
     return internal::minimum_time_steps(model, move, options);
   }
-  options.family = internal::effective_family(options.family, options.rate_limit, options.robustness);
-  internal::resolve_family(options.family, model.modes());
+  SearchOptions& search = options.search;
+  search.family = internal::effective_family(search.family, search.rate_limit, search.robustness);
+  internal::resolve_family(options.search.family, model.modes());
   const double travel = move.travel();
   const double J = model.total_inertia();
   const double rigid = rigid_bang_bang_time(J, travel, options.torque_limit);
   MinimumPeakOptions lp;
-  lp.family = options.family;
-  lp.rate_limit = options.rate_limit;
-  lp.robustness = options.robustness;
+  lp.search = options.search;
 
   int lp_solves = 0;
   // peak(T) in N m, or +inf when the LP is infeasible at T.
@@ -75,8 +74,9 @@ MinimumTimeResult minimum_time_plan(const ModalModel<double>& model, const RestT
   if (high == 0)
     throw InfeasibleLimits("no rest-to-rest profile up to T = " + detail::format_value(options.longest) +
                                " s meets the limits" +
-                               (options.robustness ? std::string(" (the robustness band and tolerance cannot be met)")
-                                                   : std::string()),
+                               (options.search.robustness
+                                    ? std::string(" (the robustness band and tolerance cannot be met)")
+                                    : std::string()),
                            std::nullopt);
   // Tighten the lower end near the answer before bisecting.
   const double near = high * (1 - 4 * options.relative_tolerance);
@@ -93,8 +93,8 @@ MinimumTimeResult minimum_time_plan(const ModalModel<double>& model, const RestT
     else
       low = middle;
   }
-  MinimumTimeResult result{internal::result_from(model, move.with_duration(best_T), *best, options.family), best_T,
-                           low, rigid, lp_solves};
+  MinimumTimeResult result{internal::result_from(model, move.with_duration(best_T), *best, options.search.family),
+                           best_T, low, rigid, lp_solves};
   result.best.reference_torque = options.torque_limit;
   result.best.residuals = internal::plan_residuals(model, result.best.plan, options.torque_limit);
   return result;

@@ -133,7 +133,7 @@ ProfileShape<double> acceleration_profile(const BSplineBasis<double>& w_basis, c
 NormalisedOptimum solve_refined(const ModalModel<double>& model, double T, double travel,
                                 const MinimumPeakOptions& options) {
   const int n = model.modes();
-  const FamilySize size = resolve_family(options.family, n);
+  const FamilySize size = resolve_family(options.search.family, n);
   const int q = size.degree - 2;  // w's degree: y's less two
   // The guide: the steps optimum with ~12 steps a period of the highest mode (its switches to a twelfth of it).
   constexpr double kTwoPi = 6.283185307179586;
@@ -143,7 +143,7 @@ NormalisedOptimum solve_refined(const ModalModel<double>& model, double T, doubl
   NormalisedOptimum optimum;
   optimum.solves = guide.solves;
   const std::vector<double> switches = guide.feasible ? switches_of(guide.levels) : std::vector<double>{};
-  optimum.breakpoints = breakpoints_at_switches(switches, size.intervals, options.family.finest);
+  optimum.breakpoints = breakpoints_at_switches(switches, size.intervals, options.search.family.finest);
   const BSplineBasis<double> basis(q, optimum.breakpoints);
   const OperatorCoefficients<double> a = mode_operator(model, T, 1);
   const int fixed = 2 * n;  // w's zero control points at each end

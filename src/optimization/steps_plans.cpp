@@ -87,7 +87,7 @@ MinimumPeakResult steps_result(const ModalModel<double>& model, const RestToRest
 
 MinimumPeakResult minimum_peak_steps(const ModalModel<double>& model, const RestToRest<double>& move,
                                      const MinimumPeakOptions& options) {
-  const int N = steps_in(move.duration, options.control_rate, model.modes());
+  const int N = steps_in(move.duration, options.search.control_rate, model.modes());
   const double T = move.duration, travel = move.final_angle - move.initial_angle;
   const double floor = 4 * model.total_inertia() * std::abs(travel) / (T * T);
   if (travel == 0) {
@@ -95,22 +95,19 @@ MinimumPeakResult minimum_peak_steps(const ModalModel<double>& model, const Rest
     still.levels.assign(static_cast<std::size_t>(N), 0.0);
     return steps_result(model, move, still, 1.0);
   }
-  validate_iteration_limit(options.iteration_limit);
-  int iterations_left = options.iteration_limit.value_or(0);
-  const StepsLimits limits{options.rate_limit, options.robustness,
-                           options.iteration_limit ? &iterations_left : nullptr};
+  validate_iteration_limit(options.search.iteration_limit);
+  int iterations_left = options.search.iteration_limit.value_or(0);
+  const StepsLimits limits{options.search.rate_limit, options.search.robustness,
+                           options.search.iteration_limit ? &iterations_left : nullptr};
   const StepsOptimum optimum = solve_steps(model, N, T, travel, limits);
   auto smallest = [&]() -> std::optional<double> {
-    if (!options.torque_limit && !options.rate_limit && !options.robustness) return std::nullopt;
+    if (!options.torque_limit && !options.search.rate_limit && !options.search.robustness) return std::nullopt;
     MinimumTimeOptions search;
     search.torque_limit = options.torque_limit.value_or(100 * floor);
-    search.rate_limit = options.rate_limit;
-    search.robustness = options.robustness;
-    search.torque_family = TorqueFamily::steps;
-    search.control_rate = options.control_rate;
-    if (options.iteration_limit) search.iteration_limit = std::max(iterations_left, 1);
+    search.search = options.search;
+    if (options.search.iteration_limit) search.search.iteration_limit = std::max(iterations_left, 1);
     try {
-      return minimum_time_steps(model, RestToRestAngles::of(move), search).duration;
+      return minimum_time_steps(model, Travel<double>::of(move), search).duration;
     } catch (const InfeasibleLimits&) {
       return std::nullopt;
     }
@@ -149,10 +146,10 @@ class PeriodSearch {
     double peak = kUnbounded;  ///< [N m], +inf when infeasible
   };
 
-  PeriodSearch(const ModalModel<double>& model, const RestToRestAngles& move, const MinimumTimeOptions& options,
+  PeriodSearch(const ModalModel<double>& model, const Travel<double>& move, const MinimumTimeOptions& options,
                double rate, int* iterations_left)
       : model_(model), travel_(move.travel()), rate_(rate), tau_max_(options.torque_limit),
-        limits_{options.rate_limit, options.robustness, iterations_left},
+        limits_{options.search.rate_limit, options.search.robustness, iterations_left},
         longest_(static_cast<int>(std::min(1e5, std::floor(options.longest * rate)))) {}
 
   /// Seeds the LPs with another search's band cuts and levels (a coarser rate's: the same spectrum).
@@ -245,19 +242,19 @@ std::optional<int> coarsening(const ModalModel<double>& model, double rate, doub
 
 }  // namespace
 
-MinimumTimeResult minimum_time_steps(const ModalModel<double>& model, const RestToRestAngles& move,
+MinimumTimeResult minimum_time_steps(const ModalModel<double>& model, const Travel<double>& move,
                                      const MinimumTimeOptions& options) {
-  const double rate = options.control_rate, travel = move.travel(), tau_max = options.torque_limit;
+  const double rate = options.search.control_rate, travel = move.travel(), tau_max = options.torque_limit;
   const double rigid = rigid_bang_bang_time(model.total_inertia(), travel, tau_max);
   // No rest-to-rest move under tau_max is shorter than the rigid bang-bang: the bracket's infeasible end.
   const int low = std::max(2 * model.modes() + 1, static_cast<int>(std::floor(rigid * rate)));
-  validate_iteration_limit(options.iteration_limit);
-  int iterations_left = options.iteration_limit.value_or(0);
-  int* const budget = options.iteration_limit ? &iterations_left : nullptr;
+  validate_iteration_limit(options.search.iteration_limit);
+  int iterations_left = options.search.iteration_limit.value_or(0);
+  int* const budget = options.search.iteration_limit ? &iterations_left : nullptr;
   PeriodSearch search(model, move, options, rate, budget);
   int solves = 0;
   PeriodSearch::Tried best;
-  const auto factor = options.robustness ? coarsening(model, rate, rigid) : std::nullopt;
+  const auto factor = options.search.robustness ? coarsening(model, rate, rigid) : std::nullopt;
   if (factor) {
     // The robust search at rate / factor first: its plan is one at this rate too (each level held factor
     // periods), so it bounds the answer from above, and its cuts and levels start this rate's LPs.

@@ -20,7 +20,7 @@ MinimumPeakResult minimum_peak_steps(const ModalModel<double>& model, const Rest
 
 /// Minimum time in the steps family: the fewest periods whose minimum peak is within tau_max (options validated,
 /// robustness resolved to absolute).
-MinimumTimeResult minimum_time_steps(const ModalModel<double>& model, const RestToRestAngles& move,
+MinimumTimeResult minimum_time_steps(const ModalModel<double>& model, const Travel<double>& move,
                                      const MinimumTimeOptions& options);
 
 /// The residual at each of reported_frequency_errors(), from the torque's spectrum S(omega) = int tau e^(-i omega t).

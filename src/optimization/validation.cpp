@@ -9,8 +9,7 @@
 namespace flexarm::optimization::internal {
 
 int family_intervals(const ProfileFamily& family) {
-  if (family.intervals != 0) return family.intervals;
-  return family.method == SmoothMethod::refined ? 96 : 64;
+  return family.intervals.value_or(family.method == SmoothMethod::refined ? 96 : 64);
 }
 
 FamilySize resolve_family(const ProfileFamily& family, int modes) {
@@ -18,7 +17,7 @@ FamilySize resolve_family(const ProfileFamily& family, int modes) {
   size.intervals = family_intervals(family);
   // The refined LP's default has four more degrees: its pieces follow the modes' oscillation with fewer intervals.
   const int default_degree = family.method == SmoothMethod::refined ? 2 * modes + 8 : 2 * modes + 4;
-  size.degree = family.degree == 0 ? default_degree : family.degree;
+  size.degree = family.degree.value_or(default_degree);
   detail::require(size.degree >= 2 * modes + 3 && size.degree < kMaxCoefficients - 1, "family.degree", size.degree,
                   std::to_string(2 * modes + 3) + " (2 n_e + 3, for a continuous torque) to " +
                       std::to_string(kMaxCoefficients - 2));
@@ -31,7 +30,7 @@ FamilySize resolve_family(const ProfileFamily& family, int modes) {
                   family.grading, "[0, 1)");
   detail::require(std::isfinite(family.finest) && family.finest >= 1e-5 && family.finest <= 0.1, "family.finest",
                   family.finest, "1e-5 to 0.1 (of T)");
-  size.grid = family.grid == 0 ? 12 : family.grid;
+  size.grid = family.grid;
   detail::require(size.grid >= 2 && size.grid <= 1000, "family.grid", size.grid, "2 to 1000 points per interval");
   detail::require(family.refinements >= 0 && family.refinements <= 100, "family.refinements", family.refinements,
                   "0 to 100");
@@ -60,12 +59,13 @@ void validate_band(const RobustnessBand& band, int modes) {
 
 RobustnessBand resolve_band(const RobustnessBand& band, const ModalModel<double>& model, double reference_torque) {
   RobustnessBand resolved = band;
-  if (band.tolerance.empty() && band.fraction != 0) {
+  if (band.tolerance.empty() && band.fraction) {
     detail::require(std::isfinite(band.band) && band.band > 0 && band.band <= 0.5, "robustness.band", band.band,
                     "a relative frequency error in (0, 0.5]");
-    detail::require(std::isfinite(band.fraction) && band.fraction > 0 && band.fraction < 1, "robustness.fraction",
-                    band.fraction, "a fraction of the unshaped bang-bang's residual in (0, 1)");
-    resolved.tolerance = unshaped_bang_bang_tolerance(model, reference_torque, band.fraction);
+    const double fraction = *band.fraction;
+    detail::require(std::isfinite(fraction) && fraction > 0 && fraction < 1, "robustness.fraction", fraction,
+                    "a fraction of the unshaped bang-bang's residual in (0, 1)");
+    resolved.tolerance = unshaped_bang_bang_tolerance(model, reference_torque, fraction);
   }
   validate_band(resolved, model.modes());
   return resolved;
@@ -85,7 +85,7 @@ void validate_limit(const std::optional<double>& limit, const std::string& field
     detail::require(std::isfinite(*limit) && *limit > 0, field, *limit, "a finite value > 0 [" + unit + "]");
 }
 
-void validate_angles(const ModalModel<double>& model, const RestToRestAngles& move) {
+void validate_angles(const ModalModel<double>& model, const Travel<double>& move) {
   // The core's checks do not depend on the duration: any valid one stands in for the duration still to be found.
   detail::validate_move(model, move.with_duration(1.0));
   detail::require(move.final_angle != move.initial_angle, "final_angle", move.final_angle,

@@ -16,7 +16,7 @@ struct FamilySize {
   int grid = 0;
 };
 
-/// The family's interval count, 0 resolved: 96 for the refined LP, 64 for the grid LP.
+/// The family's interval count, its default resolved: 96 for the refined LP, 64 for the grid LP.
 int family_intervals(const ProfileFamily& family);
 
 /// @throws InvalidInput for a degree, interval count, grading, grid or refinement count out of range.
@@ -42,6 +42,6 @@ void validate_limit(const std::optional<double>& limit, const std::string& field
 
 /// The core's checks of a rest-to-rest move (detail::validate_move) on a move whose duration is still open, and a
 /// non-zero travel (a move of zero length has no duration to find).
-void validate_angles(const ModalModel<double>& model, const RestToRestAngles& move);
+void validate_angles(const ModalModel<double>& model, const Travel<double>& move);
 
 }  // namespace flexarm::optimization::internal

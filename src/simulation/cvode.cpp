@@ -107,8 +107,9 @@ Cvode::Cvode(int size, Rhs rhs, Jacobian jacobian, const Settings& settings)
   detail::require(std::isfinite(settings.absolute_tolerance) && settings.absolute_tolerance > 0,
                   "absolute_tolerance", settings.absolute_tolerance, "a finite value > 0");
   detail::require(settings.max_steps >= 1, "max_steps", settings.max_steps, "at least 1");
-  detail::require(std::isfinite(settings.max_step) && settings.max_step >= 0, "max_step", settings.max_step,
-                  "a finite value >= 0 (0: no limit)");
+  if (settings.max_step_size)
+    detail::require(std::isfinite(*settings.max_step_size) && *settings.max_step_size > 0, "max_step_size",
+                    *settings.max_step_size, "a finite value > 0 [s]");
   if (!rhs_) throw InvalidInput("rhs", "rhs is empty: allowed a callable");
   if (!jacobian_) throw InvalidInput("jacobian", "jacobian is empty: allowed a callable");
 
@@ -155,7 +156,7 @@ void Cvode::initialize(double t0, const ConstVectorRef& x0) {
     check(CVodeSStolerances(memory, settings_.relative_tolerance, settings_.absolute_tolerance), "CVodeSStolerances");
     check(CVodeSetLinearSolver(memory, handles_->solver.get(), handles_->matrix.get()), "CVodeSetLinearSolver");
     check(CVodeSetJacFn(memory, &CvodeCallbacks::jacobian), "CVodeSetJacFn");
-    if (settings_.max_step > 0) check(CVodeSetMaxStep(memory, settings_.max_step), "CVodeSetMaxStep");
+    if (settings_.max_step_size) check(CVodeSetMaxStep(memory, *settings_.max_step_size), "CVodeSetMaxStep");
     initialized_ = true;
   } else {
     accumulate_stats();  // CVodeReInit zeroes CVODE's counters

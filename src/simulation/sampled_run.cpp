@@ -34,8 +34,9 @@ void validate_sampling(const std::vector<double>& times, const SimulationOptions
   flexarm::detail::require(std::isfinite(options.absolute_tolerance) && options.absolute_tolerance > 0,
                            "absolute_tolerance", options.absolute_tolerance, "a finite value > 0");
   flexarm::detail::require(options.max_steps >= 1, "max_steps", options.max_steps, "at least 1");
-  flexarm::detail::require(std::isfinite(options.max_step) && options.max_step >= 0, "max_step", options.max_step,
-                           "a finite value >= 0 (0: no limit)");
+  if (options.max_step_size)
+    flexarm::detail::require(std::isfinite(*options.max_step_size) && *options.max_step_size > 0, "max_step_size",
+                             *options.max_step_size, "a finite value > 0 [s]");
   if (options.torque_limit)
     flexarm::detail::require(std::isfinite(*options.torque_limit) && *options.torque_limit > 0, "torque_limit",
                              *options.torque_limit, "a finite value > 0");
@@ -50,7 +51,7 @@ Cvode::Settings cvode_settings(const SimulationOptions& options) {
   settings.absolute_tolerance = options.absolute_tolerance;
   settings.method = options.method;
   settings.max_steps = options.max_steps;
-  settings.max_step = options.max_step;
+  settings.max_step_size = options.max_step_size;
   return settings;
 }
 

@@ -87,16 +87,18 @@ TEST_CASE("a duration too short for double: NumericalLimit; just above the limit
   CHECK(std::abs(plan.final_state().angle - quarter_turn) <= 1e-6 * quarter_turn);
   // The robust plans reach the limit much sooner: n_e = 10, m = 3 (degree 127) at 0.48 s (errors about T^-23).
   const auto ten = ModalModel<double>::from_arm(flexarm::paper_arm<double>(), 10);
-  CHECK_THROWS_AS(flexarm::plan_rest_to_rest(ten, flexarm::RestToRest<double>{0, quarter_turn, 0.1}, {0, 3}),
+  CHECK_THROWS_AS(flexarm::plan_rest_to_rest(ten, flexarm::RestToRest<double>{0, quarter_turn, 0.1},
+                                             {std::nullopt, 3}),
                   NumericalLimit);
-  CHECK_NOTHROW(flexarm::plan_rest_to_rest(ten, flexarm::RestToRest<double>{0, quarter_turn, 0.6}, {0, 3}));
+  CHECK_NOTHROW(
+      flexarm::plan_rest_to_rest(ten, flexarm::RestToRest<double>{0, quarter_turn, 0.6}, {std::nullopt, 3}));
 }
 
 using flexarm::testing::vibrating_state;
 
 namespace {
 // The state-to-state limits below are those of eq. (10)'s Hermite profile (docs/state_to_state.md).
-const flexarm::ProfileOptions kHermite{0, 1, true};
+const flexarm::StateToStateOptions kHermite{std::nullopt, true};
 }  // namespace
 
 TEST_CASE("state-to-state: NumericalLimit outside the window of T where the end states are accurate", "[limits]") {
@@ -108,15 +110,15 @@ TEST_CASE("state-to-state: NumericalLimit outside the window of T where the end 
   const auto initial = vibrating_state(n);
   const auto target = flexarm::ArmState<double>::rest(1.2, n);
   for (const double too_far : {0.03, 2.0}) {
-    CHECK_THROWS_AS(flexarm::plan_state_to_state(model, initial, target, too_far, kHermite), NumericalLimit);
-    CHECK_THROWS_WITH(flexarm::plan_state_to_state(model, initial, target, too_far, kHermite),
+    CHECK_THROWS_AS(flexarm::plan_state_to_state(model, {initial, target, too_far}, kHermite), NumericalLimit);
+    CHECK_THROWS_WITH(flexarm::plan_state_to_state(model, {initial, target, too_far}, kHermite),
                       Contains("cannot be computed accurately") && Contains("from the state asked for"));
   }
   // Inside the window: the plan ends at rest, confirmed without the plan's states or its own integration by the
   // tests' Duhamel quadrature of its torque from the initial state. Bound: the guard's, 1e-6 of the transfer
   // (1.1 rad) in joint-angle units.
   const double T = 0.2;
-  const auto plan = flexarm::plan_state_to_state(model, initial, target, T, kHermite);
+  const auto plan = flexarm::plan_state_to_state(model, {initial, target, T}, kHermite);
   CHECK(std::abs(plan.final_state().angle - target.angle) <= 1e-6 * 1.1);
   for (int i = 0; i < n; ++i) {
     const auto end = flexarm::testing::mode_response<double>(
@@ -135,7 +137,7 @@ TEST_CASE("the guard integrates the torque: tabulated states at rest do not suff
   const int n = 10;
   const auto model = ModalModel<double>::from_arm(flexarm::paper_arm<double>(), n);
   CHECK_THROWS_WITH(
-      flexarm::plan_state_to_state(model, vibrating_state(n), flexarm::ArmState<double>::rest(1.2, n), 0.2, kHermite),
+      flexarm::plan_state_to_state(model, {vibrating_state(n), flexarm::ArmState<double>::rest(1.2, n), 0.2}, kHermite),
       Contains("cannot be computed accurately") && Contains("it would end"));
 }
 

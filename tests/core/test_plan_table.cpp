@@ -122,7 +122,7 @@ void require_all_below(const std::vector<std::pair<std::string, double>>& errors
 }
 
 // The Hermite transfer of eq. (10): one piece of the polynomial's degree, as these tables are sized.
-const flexarm::ProfileOptions kHermite{0, 1, true};
+const flexarm::StateToStateOptions kHermite{std::nullopt, true};
 
 const flexarm::Plan<double>& paper_plan() {
   static const auto plan = flexarm::plan_rest_to_rest(paper_model(), flexarm::RestToRest<double>{0, kQuarterTurn, 2});
@@ -167,7 +167,7 @@ TEST_CASE("a float table is within 1e-5 of the double plan", "[plan_table]") {
 TEST_CASE("multi-piece, state-to-state and damped plans fill general (not parity-split) tables", "[plan_table]") {
   SECTION("bang-coast-bang with a coast, seven pieces") {
     const auto plan = flexarm::plan_bang_coast_bang(paper_model(), flexarm::RestToRest<double>{0, kQuarterTurn, 2},
-                                                    flexarm::BangCoastBangOptions{0.1, 0.2, 0, 1});
+                                                    flexarm::BangCoastBangOptions{0.1, 0.2, std::nullopt, 1});
     REQUIRE(plan.pieces() == 7);
     Table<double, 3, 7, 18> table{};
     flexarm::embedded::fill_plan_table(plan, table);
@@ -181,7 +181,7 @@ TEST_CASE("multi-piece, state-to-state and damped plans fill general (not parity
     auto initial = flexarm::ArmState<double>::rest(0, 3);
     initial.deflection << 1e-3, -2e-4, 1e-5;
     const auto final_state = flexarm::ArmState<double>::rest(kQuarterTurn, 3);
-    const auto plan = flexarm::plan_state_to_state(paper_model(), initial, final_state, 2.0, kHermite);
+    const auto plan = flexarm::plan_state_to_state(paper_model(), {initial, final_state, 2.0}, kHermite);
     Table<double, 3, 1, 20> table{};
     flexarm::embedded::fill_plan_table(plan, table);
     CHECK_FALSE(table.parity_split);
@@ -190,8 +190,8 @@ TEST_CASE("multi-piece, state-to-state and damped plans fill general (not parity
   SECTION("state to state from a vibrating state by the free response (the default)") {
     auto initial = flexarm::ArmState<double>::rest(0, 3);
     initial.deflection << 1e-3, -2e-4, 1e-5;
-    const auto plan = flexarm::plan_state_to_state(paper_model(), initial,
-                                                   flexarm::ArmState<double>::rest(kQuarterTurn, 3), 2.0);
+    const auto plan = flexarm::plan_state_to_state(paper_model(), {initial,
+                                                   flexarm::ArmState<double>::rest(kQuarterTurn, 3), 2.0});
     // One piece of degree 19 + 25 + omega_3 T / 2 = 188, to 192 = 2^6 3 (state_to_state.hpp).
     REQUIRE(plan.degree() == 192);
     static Table<double, 3, 1, 193> table{};
@@ -214,8 +214,8 @@ TEST_CASE("outside [0, T] a table holds the boundary state as the Plan does", "[
   using flexarm::embedded::EvalStatus;
   auto initial = flexarm::ArmState<double>::rest(0, 3);
   initial.deflection << 1e-3, -2e-4, 1e-5;  // a vibrating start: the free-motion deflection acceleration shows
-  const auto plan = flexarm::plan_state_to_state(paper_model(), initial,
-                                                 flexarm::ArmState<double>::rest(kQuarterTurn, 3), 2.0, kHermite);
+  const auto plan = flexarm::plan_state_to_state(paper_model(), {initial,
+                                                 flexarm::ArmState<double>::rest(kQuarterTurn, 3), 2.0}, kHermite);
   Table<double, 3, 1, 20> table{};
   flexarm::embedded::fill_plan_table(plan, table);
   const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();

@@ -202,8 +202,8 @@ TEST_CASE("planning rejects bad input with the field, the value and the range", 
   CHECK_THROWS_WITH(plan_with({0, 1, 2}, {13, 1}), Contains("degree = 13") && Contains("from 15"));
   CHECK_THROWS_WITH(plan_with({0, 1, 2}, {20, 1}), Contains("degree = 20") && Contains("odd"));
   CHECK_THROWS_WITH(plan_with({0, 1, 2}, {257, 1}), Contains("degree = 257") && Contains("to 255"));
-  CHECK_THROWS_WITH(plan_with({0, 1, 2}, {0, 0}), Contains("robust_order = 0") && Contains("1, 2 or 3"));
-  CHECK_THROWS_WITH(plan_with({0, 1, 2}, {0, 4}), Contains("robust_order = 4"));
+  CHECK_THROWS_WITH(plan_with({0, 1, 2}, {std::nullopt, 0}), Contains("robust_order = 0") && Contains("1, 2 or 3"));
+  CHECK_THROWS_WITH(plan_with({0, 1, 2}, {std::nullopt, 4}), Contains("robust_order = 4"));
   CHECK_THROWS_WITH(plan_with({0, 1, 2}, {19, 2}), Contains("degree = 19") && Contains("from 27"));
   CHECK_THROWS_AS(plan_with({0, 1, 2}, {13, 1}), InvalidInput);
   Eigen::Vector3d damping(0.01, 1.0, 0.0);

@@ -82,8 +82,8 @@ TEST_CASE("the planner compiles and runs for long double and cpp_bin_float_50", 
   // the symmetric move is halfway at T / 2, to the pinned angle's swing
   CHECK(std::abs(static_cast<double>(sample.angle) - 0.5) < 0.05);
   const auto wide_plan = flexarm::plan_state_to_state(widen(many_modes().truncated(2)),
-                                                      flexarm::ArmState<Wide>::rest(Wide(0), 2),
-                                                      flexarm::ArmState<Wide>::rest(Wide(1), 2), Wide(2));
+                                                      {flexarm::ArmState<Wide>::rest(Wide(0), 2),
+                                                      flexarm::ArmState<Wide>::rest(Wide(1), 2), Wide(2)});
   CHECK(wide_plan.degree() == 15);
 }
 
@@ -104,9 +104,9 @@ TEST_CASE("a transfer from a vibrating state to rest matches its 50-digit plan t
     wide_initial.deflection = initial.deflection.cast<Wide>();
     wide_initial.deflection_rate = initial.deflection_rate.cast<Wide>();
     const auto plan =
-        flexarm::plan_state_to_state(model, initial, flexarm::ArmState<double>::rest(1.2, n), T);
+        flexarm::plan_state_to_state(model, {initial, flexarm::ArmState<double>::rest(1.2, n), T});
     const auto reference = flexarm::plan_state_to_state(
-        widen(model), wide_initial, flexarm::ArmState<Wide>::rest(Wide(1.2), n), Wide(T));
+        widen(model), {wide_initial, flexarm::ArmState<Wide>::rest(Wide(1.2), n), Wide(T)});
     double worst = 0;
     for (int k = 0; k <= 1000; ++k) {
       const double t = T * k / 1000;

@@ -53,7 +53,7 @@ PowerFit residual_power(const flexarm::Plan<double>& plan, double sign) {
 
 TEST_CASE("robust plans stay exactly rest-to-rest on the nominal plant", "[robust]") {
   for (int m = 1; m <= 3; ++m) {
-    const auto plan = flexarm::plan_rest_to_rest(paper_model(), RestToRest<double>{0, 1.5, 2.0}, {0, m});
+    const auto plan = flexarm::plan_rest_to_rest(paper_model(), RestToRest<double>{0, 1.5, 2.0}, {std::nullopt, m});
     CHECK(plan.degree() == 12 * m + 7);
     auto sample = plan.make_sample();
     plan.evaluate(2.0, sample);
@@ -67,7 +67,7 @@ TEST_CASE("robust plans stay exactly rest-to-rest on the nominal plant", "[robus
 
 TEST_CASE("residual vibration falls as eps^m for a small frequency error eps", "[robust]") {
   for (int m = 1; m <= 3; ++m) {
-    const auto plan = flexarm::plan_rest_to_rest(paper_model(), RestToRest<double>{0, 1.5, 2.0}, {0, m});
+    const auto plan = flexarm::plan_rest_to_rest(paper_model(), RestToRest<double>{0, 1.5, 2.0}, {std::nullopt, m});
     for (double sign : {1.0, -1.0}) {
       const PowerFit fit = residual_power(plan, sign);
       INFO("m = " << m << ", sign of the error " << sign << ": raw log-log slope " << fit.raw_slope
@@ -100,7 +100,7 @@ TEST_CASE("what robustness buys at +-10 % frequency error: docs/optimization.md'
   double peak[2][3] = {}, below[2][3] = {};  // [T = 1 s, 2 s][m - 1]
   for (const Row& row : table) {
     const auto plan =
-        flexarm::plan_rest_to_rest(paper_model(), RestToRest<double>{0, 1.5708, row.duration}, {0, row.m});
+        flexarm::plan_rest_to_rest(paper_model(), RestToRest<double>{0, 1.5708, row.duration}, {std::nullopt, row.m});
     const double low = residual_vibration(plan, -0.1), high = residual_vibration(plan, 0.1);
     INFO("T = " << row.duration << " s, m = " << row.m << ": degree " << plan.degree() << ", peak "
                 << plan.peak_torque() << " N m, residual " << low << " rad at -10 %, " << high << " rad at +10 %");

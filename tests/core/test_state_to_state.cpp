@@ -24,7 +24,7 @@ ArmState<double> disturbed_state() {
 
 void check_reaches(const ModalModel<double>& model, const ArmState<double>& initial, const ArmState<double>& target,
                    double duration) {
-  const auto plan = flexarm::plan_state_to_state(model, initial, target, duration);
+  const auto plan = flexarm::plan_state_to_state(model, {initial, target, duration});
   auto sample = plan.make_sample();
   plan.evaluate(0.0, sample);
   // the initial state from the tables at x = 0: rounding of sums of ~30 terms, rates with a 1 / T and a degree^2
@@ -75,7 +75,7 @@ TEST_CASE("state-to-state to a moving, deflected final state", "[state_to_state]
 TEST_CASE("state-to-state between rest states is the rest-to-rest plan", "[state_to_state]") {
   const auto model = ModalModel<double>::from_arm(flexarm::paper_arm<double>(), 3);
   const auto transfer =
-      flexarm::plan_state_to_state(model, ArmState<double>::rest(0.0, 3), ArmState<double>::rest(1.0, 3), 2.0);
+      flexarm::plan_state_to_state(model, {ArmState<double>::rest(0.0, 3), ArmState<double>::rest(1.0, 3), 2.0});
   const auto rest = flexarm::plan_rest_to_rest(model, flexarm::RestToRest<double>{0.0, 1.0, 2.0});
   for (int k = 0; k <= 100; ++k) {
     const double t = 0.02 * k;
@@ -89,18 +89,19 @@ TEST_CASE("state-to-state rejects bad states and options", "[state_to_state][err
   const auto rest = ArmState<double>::rest(0.0, 3);
   auto bad = disturbed_state();
   bad.deflection(1) = std::nan("");
-  CHECK_THROWS_WITH(flexarm::plan_state_to_state(model, bad, rest, 2.0), Contains("initial.deflection[2] = nan"));
+  CHECK_THROWS_WITH(flexarm::plan_state_to_state(model, {bad, rest, 2.0}), Contains("initial.deflection[2] = nan"));
   bad = disturbed_state();
   bad.deflection_rate.resize(2);
-  CHECK_THROWS_WITH(flexarm::plan_state_to_state(model, rest, bad, 2.0), Contains("final.deflection_rate has 2 values"));
-  CHECK_THROWS_WITH(flexarm::plan_state_to_state(model, rest, rest, 2.0, {0, 2}),
-                    Contains("robust_order = 2") && Contains("state-to-state"));
-  CHECK_THROWS_WITH(flexarm::plan_state_to_state(model, rest, rest, -1.0), Contains("duration = -1"));
+  CHECK_THROWS_WITH(flexarm::plan_state_to_state(model, {rest, bad, 2.0}),
+                    Contains("final.deflection_rate has 2 values"));
+  CHECK_THROWS_WITH(flexarm::plan_state_to_state(model, {rest, rest, 2.0}, flexarm::StateToStateOptions{20, false}),
+                    Contains("degree = 20 is invalid") && Contains("an odd degree"));
+  CHECK_THROWS_WITH(flexarm::plan_state_to_state(model, {rest, rest, -1.0}), Contains("duration = -1"));
 }
 
 TEST_CASE("state-to-state to rest: the window of T for n_e = 1, 3, 6 and 10, by the free response",
           "[state_to_state]") {
-  // The Hermite profile of eq. (10) (ProfileOptions::hermite) is refused outside 0.058-0.84 s for n_e = 6 and at
+  // The Hermite profile of eq. (10) (StateToStateOptions::hermite) is refused outside 0.058-0.84 s for n_e = 6 and at
   // every T for n_e = 10 (test_numerical_limits.cpp). Here each end of the free response's window, to rest 1.1 rad
   // away. Bound: 1e-9 of the move in joint-angle units (the end check accepts 1e-6). The tightest is n_e = 10 at
   // 0.1 s, where the rounding of the sampled operators (about 1e-13 of each against long double), amplified by the
@@ -116,7 +117,7 @@ TEST_CASE("state-to-state to rest: the window of T for n_e = 1, 3, 6 and 10, by 
     const double bound = 1e-9 * 1.1;
     const auto model = ModalModel<double>::from_arm(flexarm::paper_arm<double>(), n);
     const auto initial = vibrating_state(n);
-    const auto plan = flexarm::plan_state_to_state(model, initial, ArmState<double>::rest(1.2, n), T);
+    const auto plan = flexarm::plan_state_to_state(model, {initial, ArmState<double>::rest(1.2, n), T});
     auto sample = plan.make_sample();
     for (int k = 0; k <= 50; ++k) {
       plan.evaluate(T * k / 50, sample);
@@ -153,7 +154,7 @@ TEST_CASE("state-to-state to rest with damping (eq. (14)), at a short and a long
   for (const double T : {0.1, 30.0}) {
     INFO("T = " << T);
     const auto initial = vibrating_state(3);
-    const auto plan = flexarm::plan_state_to_state(damped, initial, ArmState<double>::rest(1.2, 3), T);
+    const auto plan = flexarm::plan_state_to_state(damped, {initial, ArmState<double>::rest(1.2, 3), T});
     const auto reached = plan.response_to_torque(initial);
     // the plan's own integration from the initial state, in joint-angle units against the 1.1 rad transfer: 1e-9 of it,
     // 1000x inside the planner's 1e-6 guard
@@ -172,8 +173,8 @@ TEST_CASE("state-to-state to rest is the rest-to-rest move plus the state's own 
   const auto initial = vibrating_state(n);
   for (const double T : {0.3, 10.0}) {
     const auto to_goal = ArmState<double>::rest(1.2, n), to_start = ArmState<double>::rest(0.1, n);
-    const auto plan = flexarm::plan_state_to_state(model, initial, to_goal, T);
-    const auto stop = flexarm::plan_state_to_state(model, initial, to_start, T);
+    const auto plan = flexarm::plan_state_to_state(model, {initial, to_goal, T});
+    const auto stop = flexarm::plan_state_to_state(model, {initial, to_start, T});
     const auto rest = flexarm::plan_rest_to_rest(model, flexarm::RestToRest<double>{0.1, 1.2, T});
     const double scale = rest.peak_torque() + stop.peak_torque();
     for (int k = 0; k <= 400; ++k) {

@@ -135,7 +135,7 @@ TEST_CASE("piece by piece: a bang-coast-bang plan (five pieces) and a damped sta
   initial.deflection << 2e-3, -4e-4, 1e-4;
   initial.deflection_rate << 0.05, 0.02, -0.01;
   const auto target = ArmState<double>::rest(-0.5, 3);
-  const auto transfer = flexarm::plan_state_to_state(damped, initial, target, 1.5);
+  const auto transfer = flexarm::plan_state_to_state(damped, {initial, target, 1.5});
   const auto end = transfer.response_to_torque(initial);
   // The angle sums terms of peak torque T^2 / J ~ 8e3 rad (peak 1.4e3 N m): 1e-11 is a few tens of ulps of that.
   CHECK(end.angle - target.angle == Approx(0).margin(1e-11));

@@ -51,7 +51,7 @@ TEST_CASE("try_plan_*: a plan when planning succeeds, the same as the throwing p
   REQUIRE(bang.ok());
   CHECK(bang.plan->pieces() == 5);
   const auto rest = flexarm::ArmState<double>::rest(0, 3), there = flexarm::ArmState<double>::rest(kQuarterTurn, 3);
-  const auto transfer = flexarm::try_plan_state_to_state(paper_model(), rest, there, 2.0);
+  const auto transfer = flexarm::try_plan_state_to_state(paper_model(), {rest, there, 2.0});
   REQUIRE(transfer.ok());
   // the end check's bound: 1e-6 of the move
   CHECK(transfer.plan->final_state().angle == Approx(kQuarterTurn).epsilon(0).margin(1e-6 * kQuarterTurn));
@@ -73,7 +73,7 @@ TEST_CASE("try_plan_*: invalid input gives the field and the exception's message
   CHECK(bang.field == "transition");
 
   const auto rest = flexarm::ArmState<double>::rest(0, 3), short_state = flexarm::ArmState<double>::rest(0, 2);
-  const auto transfer = flexarm::try_plan_state_to_state(paper_model(), rest, short_state, 2.0);
+  const auto transfer = flexarm::try_plan_state_to_state(paper_model(), {rest, short_state, 2.0});
   CHECK(transfer.status == PlanStatus::invalid_input);
   CHECK(transfer.field == "final.deflection");
 }

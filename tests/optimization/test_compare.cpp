@@ -17,7 +17,7 @@ using namespace flexarm::optimization;
 namespace {
 using flexarm::testing::paper_model;
 const double kFinal = flexarm::testing::kQuarterTurn;
-const RestToRestAngles kMove{0, kFinal};
+const Travel<double> kMove{0, kFinal};
 
 const MethodResult& find(const Comparison& comparison, ComparedMethod method) {
   for (const auto& row : comparison.methods)

@@ -66,7 +66,7 @@ TEST_CASE("minimum time under tau_max = 1 and 3 N m", "[optimization][minimum-ti
   const double limit = GENERATE(1.0, 3.0);
   MinimumTimeOptions options;
   options.torque_limit = limit;
-  options.family.intervals = 32;  // coarser than the default, for the test's time
+  options.search.family.intervals = 32;  // coarser than the default, for the test's time
   const auto result = minimum_time_plan(paper_model(), {0, kFinal}, options);
   const double residual = simulated_residual(result.best.plan);
   INFO("tau_max = " << limit << " N m: T = " << result.duration << " s, rigid bang-bang "
@@ -82,7 +82,7 @@ TEST_CASE("minimum time under tau_max = 1 and 3 N m", "[optimization][minimum-ti
   CHECK(residual < 1e-7);  // |delta| tail / peak: 1e4 times the CVODE floor at rtol 1e-11
   // Just below the found T the LP's optimum is above tau_max.
   MinimumPeakOptions shorter;
-  shorter.family = options.family;
+  shorter.search.family = options.search.family;
   CHECK(minimum_peak_plan(paper_model(), RestToRest<double>{0, kFinal, result.shortest_infeasible}, shorter).peak >
         limit * (1 - 1e-6));
 }
@@ -96,7 +96,7 @@ TEST_CASE("limits no move can meet: clear errors, with the smallest feasible T",
   CHECK_THROWS_AS(minimum_time_plan(paper_model(), {0, kFinal}, bad), InvalidInput);
 
   MinimumPeakOptions limited;
-  limited.family.intervals = 24;
+  limited.search.family.intervals = 24;
   limited.torque_limit = 0.3;  // below the rigid floor 0.627 N m at T = 2 s
   try {
     minimum_peak_plan(paper_model(), RestToRest<double>{0, kFinal, 2.0}, limited);
@@ -108,12 +108,12 @@ TEST_CASE("limits no move can meet: clear errors, with the smallest feasible T",
     CHECK(*error.smallest_feasible_duration() > 2 * std::sqrt(paper_model().total_inertia() * kFinal / 0.3));
   }
   MinimumPeakOptions rate;
-  rate.family.intervals = 24;
-  rate.rate_limit = 0.5;  // N m / s: the torque cannot rise and reverse in 0.5 s
+  rate.search.family.intervals = 24;
+  rate.search.rate_limit = 0.5;  // N m / s: the torque cannot rise and reverse in 0.5 s
   CHECK_THROWS_WITH(minimum_peak_plan(paper_model(), RestToRest<double>{0, kFinal, 0.5}, rate),
                     Contains("meets the rate limit") && Contains("smallest feasible duration is"));
   MinimumPeakOptions family;
-  family.family.degree = 8;
+  family.search.family.degree = 8;
   CHECK_THROWS_WITH(minimum_peak_plan(paper_model(), RestToRest<double>{0, kFinal, 2.0}, family),
                     Contains("family.degree = 8 is invalid: allowed 9"));
 }

@@ -48,8 +48,8 @@ TEST_CASE("steps family, minimum peak: the dense piecewise-constant LP's optimum
           "[optimization][steps]") {
   const RestToRest<double> move{0, kFinal, 2.0};
   MinimumPeakOptions options;
-  options.torque_family = TorqueFamily::steps;
-  options.control_rate = 1000;  // 2000 steps
+  options.search.torque_family = TorqueFamily::steps;
+  options.search.control_rate = 1000;  // 2000 steps
   const MinimumPeakResult best = minimum_peak_plan(paper_model(), move, options);
   const PiecewiseConstantOptimum dense = minimum_peak_piecewise_constant(paper_model(), move, 2000);
   INFO("steps minimum peak " << best.peak << " N m, dense LP " << dense.peak << " N m, rigid floor "
@@ -73,8 +73,8 @@ TEST_CASE("the dense LP solves where CLP's dual simplex alone called it infeasib
   for (const int steps : {1605, 1608, 1614}) {
     const RestToRest<double> move{0, kFinal, steps / 1000.0};
     MinimumPeakOptions options;
-    options.torque_family = TorqueFamily::steps;
-    options.control_rate = 1000;
+    options.search.torque_family = TorqueFamily::steps;
+    options.search.control_rate = 1000;
     const double dense = minimum_peak_piecewise_constant(paper_model(), move, steps).peak;
     INFO(steps << " steps: dense " << dense);
     // (see above: the LPs' 1e-10 tolerances, measured 1.4e-11)
@@ -86,8 +86,8 @@ TEST_CASE("steps family, minimum time under 1 N m: one control period shorter is
           "[optimization][steps]") {
   MinimumTimeOptions options;
   options.torque_limit = 1;
-  options.torque_family = TorqueFamily::steps;
-  options.control_rate = 1000;
+  options.search.torque_family = TorqueFamily::steps;
+  options.search.control_rate = 1000;
   const MinimumTimeResult result = minimum_time_plan(paper_model(), {0, kFinal}, options);
   INFO("steps minimum time " << result.duration << " s (rigid " << result.rigid_time << " s), " << result.lp_solves
                              << " LPs");
@@ -109,9 +109,9 @@ TEST_CASE("steps family, robust: every mode within V over the whole band", "[opt
   band.fraction = 0.05;
   SECTION("minimum peak at T = 2 s, 250 Hz") {
     MinimumPeakOptions options;
-    options.torque_family = TorqueFamily::steps;
-    options.control_rate = 250;
-    options.robustness = band;
+    options.search.torque_family = TorqueFamily::steps;
+    options.search.control_rate = 250;
+    options.search.robustness = band;
     const MinimumPeakResult best = minimum_peak_plan(paper_model(), {0, kFinal, 2.0}, options);
     const double worst = worst_in_band(best.plan, band.band, best.reference_torque);
     INFO("robust steps minimum peak " << best.peak << " N m, worst in band " << worst);
@@ -126,9 +126,9 @@ TEST_CASE("steps family, robust: every mode within V over the whole band", "[opt
     DYNAMIC_SECTION("minimum time under 1 N m, " << rate << " Hz") {
       MinimumTimeOptions options;
       options.torque_limit = 1;
-      options.torque_family = TorqueFamily::steps;
-      options.control_rate = rate;
-      options.robustness = band;
+      options.search.torque_family = TorqueFamily::steps;
+      options.search.control_rate = rate;
+      options.search.robustness = band;
       const MinimumTimeResult result = minimum_time_plan(paper_model(), {0, kFinal}, options);
       const double worst = worst_in_band(result.best.plan, band.band, 1.0);
       INFO("robust steps minimum time " << result.duration << " s, worst in band " << worst << ", "
@@ -142,11 +142,11 @@ TEST_CASE("steps family, robust: every mode within V over the whole band", "[opt
       // one period (0.3 % at 200 Hz) of the robust optimum, inside the 1 % it must meet.
       const int steps = static_cast<int>(std::lround(result.duration * rate));
       MinimumPeakOptions shorter;
-      shorter.torque_family = TorqueFamily::steps;
-      shorter.control_rate = rate;
-      shorter.robustness = band;
-      shorter.robustness->fraction = 0;
-      shorter.robustness->tolerance = unshaped_bang_bang_tolerance(paper_model(), 1.0, 0.05);
+      shorter.search.torque_family = TorqueFamily::steps;
+      shorter.search.control_rate = rate;
+      shorter.search.robustness = band;
+      shorter.search.robustness->fraction.reset();
+      shorter.search.robustness->tolerance = unshaped_bang_bang_tolerance(paper_model(), 1.0, 0.05);
       const MinimumPeakResult one_less = minimum_peak_plan(paper_model(), {0, kFinal, (steps - 1) / rate}, shorter);
       INFO("robust steps one period shorter: peak " << one_less.peak << " N m");
       CHECK(one_less.peak > 1.0);
@@ -157,16 +157,16 @@ TEST_CASE("steps family, robust: every mode within V over the whole band", "[opt
 TEST_CASE("steps family: rates and durations it cannot serve", "[optimization][steps][errors]") {
   using Catch::Matchers::Contains;
   MinimumPeakOptions options;
-  options.torque_family = TorqueFamily::steps;
-  options.control_rate = 80;  // 3.5 samples a period of the third mode (22.9 Hz)
+  options.search.torque_family = TorqueFamily::steps;
+  options.search.control_rate = 80;  // 3.5 samples a period of the third mode (22.9 Hz)
   CHECK_THROWS_WITH(minimum_peak_plan(paper_model(), {0, kFinal, 2.0}, options),
                     Contains("control_rate = 80 is invalid") && Contains("4 samples a period of the highest"));
-  options.control_rate = 1000;
+  options.search.control_rate = 1000;
   CHECK_THROWS_WITH(minimum_peak_plan(paper_model(), {0, kFinal, 2.0005}, options),
                     Contains("a whole number of control periods at 1000 Hz"));
-  options.robustness = RobustnessBand{};
-  options.robustness->fraction = 0.05;
-  options.robustness->band = 0.6;
+  options.search.robustness = RobustnessBand{};
+  options.search.robustness->fraction = 0.05;
+  options.search.robustness->band = 0.6;
   CHECK_THROWS_WITH(minimum_peak_plan(paper_model(), {0, kFinal, 2.0}, options),
                     Contains("robustness.band = 0.6 is invalid: allowed a relative frequency error in (0, 0.5]"));
 }
@@ -176,27 +176,27 @@ TEST_CASE("steps family, iteration limit: spent, the error names CLP's status; e
   using Catch::Matchers::Contains;
   const RestToRest<double> move{0, kFinal, 2.0};
   MinimumPeakOptions options;
-  options.torque_family = TorqueFamily::steps;
+  options.search.torque_family = TorqueFamily::steps;
   const double unlimited = minimum_peak_plan(paper_model(), move, options).peak;
   // One LP of 2000 columns from the bang-bang's signs takes tens of iterations: 5 cannot reach its optimum.
-  options.iteration_limit = 5;
+  options.search.iteration_limit = 5;
   CHECK_THROWS_AS(minimum_peak_plan(paper_model(), move, options), LpError);
   CHECK_THROWS_WITH(minimum_peak_plan(paper_model(), move, options),
                     Contains("CLP stopped on iterations or time") && Contains("iteration_limit spent"));
   // A budget the solve does not reach leaves it as it was (the same simplex path).
-  options.iteration_limit = 1000000;
+  options.search.iteration_limit = 1000000;
   CHECK(minimum_peak_plan(paper_model(), move, options).peak == unlimited);
-  options.iteration_limit = 0;
+  options.search.iteration_limit = 0;
   CHECK_THROWS_WITH(minimum_peak_plan(paper_model(), move, options),
                     Contains("iteration_limit = 0 is invalid: allowed a whole number >= 1"));
   // Over a whole robust search (tens of LPs at 200 Hz): spent part-way, with the LP it stopped in.
   MinimumTimeOptions search;
-  search.torque_family = TorqueFamily::steps;
-  search.control_rate = 200;
-  search.robustness = RobustnessBand{};
-  search.robustness->band = 0.15;
-  search.robustness->fraction = 0.05;
-  search.iteration_limit = 300;
+  search.search.torque_family = TorqueFamily::steps;
+  search.search.control_rate = 200;
+  search.search.robustness = RobustnessBand{};
+  search.search.robustness->band = 0.15;
+  search.search.robustness->fraction = 0.05;
+  search.search.iteration_limit = 300;
   CHECK_THROWS_WITH(minimum_time_plan(paper_model(), {0, kFinal}, search),
                     Contains("steps LP (T = ") && Contains("CLP stopped on iterations or time"));
 }
@@ -206,10 +206,10 @@ TEST_CASE("steps family, torque-rate limit: every step within R h of the last, a
   const double rate = 200, limit = 3;  // Hz, N m/s: 0.015 N m a period, binding on the 0.63 N m torque of a 2 s move
   const double h = 1 / rate;
   MinimumPeakOptions options;
-  options.torque_family = TorqueFamily::steps;
-  options.control_rate = rate;
+  options.search.torque_family = TorqueFamily::steps;
+  options.search.control_rate = rate;
   const MinimumPeakResult free = minimum_peak_plan(paper_model(), {0, kFinal, 2.0}, options);
-  options.rate_limit = limit;
+  options.search.rate_limit = limit;
   const MinimumPeakResult limited = minimum_peak_plan(paper_model(), {0, kFinal, 2.0}, options);
   REQUIRE(limited.plan.pieces() == 400);
   // The levels read back from the plan's own evaluator, mid-step; from zero torque before and back to it after.
@@ -251,14 +251,14 @@ TEST_CASE("the optimiser's errors are flexarm::Errors of their own kind, and run
   static_assert(std::is_convertible_v<LpError*, std::exception*>, "one unambiguous std::exception");
   const RestToRest<double> move{0, kFinal, 2.0};
   MinimumPeakOptions limited;
-  limited.family.intervals = 24;
+  limited.search.family.intervals = 24;
   limited.torque_limit = 0.3;  // below the rigid floor 0.627 N m at T = 2 s
   CHECK_THAT(flexarm_error_message<std::runtime_error>(Status::infeasible_limits,
                                                        [&] { minimum_peak_plan(paper_model(), move, limited); }),
              Contains("torque_limit = 0.3 N m cannot be met"));
   MinimumPeakOptions spent;
-  spent.torque_family = TorqueFamily::steps;
-  spent.iteration_limit = 5;  // one LP of 2000 columns takes tens of iterations (above)
+  spent.search.torque_family = TorqueFamily::steps;
+  spent.search.iteration_limit = 5;  // one LP of 2000 columns takes tens of iterations (above)
   CHECK_THAT(flexarm_error_message<std::runtime_error>(Status::lp_failure,
                                                        [&] { minimum_peak_plan(paper_model(), move, spent); }),
              Contains("iteration_limit spent"));

@@ -71,11 +71,11 @@ TEST_CASE("robust minimum time: residual below 5 % of the unshaped bang-bang's o
   band.tolerance = unshaped_bang_bang_tolerance(paper_model(), limit, 0.05);
   MinimumTimeOptions options;
   options.torque_limit = limit;
-  options.family.intervals = 32;  // coarser than the default, for the test's time
-  options.robustness = band;
+  options.search.family.intervals = 32;  // coarser than the default, for the test's time
+  options.search.robustness = band;
   const auto robust = minimum_time_plan(paper_model(), {0, kFinal}, options);
   MinimumTimeOptions plain = options;
-  plain.robustness.reset();
+  plain.search.robustness.reset();
   const auto fastest = minimum_time_plan(paper_model(), {0, kFinal}, plain);
   INFO("robust T = " << robust.duration << " s (" << robust.lp_solves << " LPs), non-robust " << fastest.duration
                      << " s, rigid " << robust.rigid_time << " s; robust / non-robust "
@@ -118,13 +118,13 @@ TEST_CASE("robust minimum time: a tolerance no move up to the longest T meets is
   // unattainable over a 30 % band: the error must say so
   band.tolerance = unshaped_bang_bang_tolerance(paper_model(), 1.0, 1e-6);
   MinimumTimeOptions options;
-  options.family.intervals = 16;
-  options.robustness = band;
+  options.search.family.intervals = 16;
+  options.search.robustness = band;
   options.longest = 3;
   CHECK_THROWS_WITH(minimum_time_plan(paper_model(), {0, kFinal}, options),
                     Contains("no rest-to-rest profile up to T = 3 s meets the limits") &&
                         Contains("robustness band and tolerance cannot be met"));
   band.tolerance.pop_back();
-  options.robustness = band;
+  options.search.robustness = band;
   CHECK_THROWS_WITH(minimum_time_plan(paper_model(), {0, kFinal}, options), Contains("robustness.tolerance"));
 }

@@ -55,8 +55,8 @@ TEST_CASE("refined smooth minimum time: within 3 % of the steps optimum", "[opti
   MinimumTimeOptions smooth;
   smooth.torque_limit = limit;
   MinimumTimeOptions steps = smooth;
-  steps.torque_family = TorqueFamily::steps;
-  steps.control_rate = 1000;
+  steps.search.torque_family = TorqueFamily::steps;
+  steps.search.control_rate = 1000;
   const auto found = minimum_time_plan(paper_model(), {0, kFinal}, smooth);
   const auto reference = minimum_time_plan(paper_model(), {0, kFinal}, steps);
   INFO("tau_max = " << limit << " N m: refined smooth T = " << found.duration << " s (" << found.lp_solves
@@ -72,10 +72,10 @@ TEST_CASE("refined smooth minimum time: within 3 % of the steps optimum", "[opti
 TEST_CASE("the grid LP stays callable and the refined LP beats it", "[optimization][minimum-peak][refined]") {
   const RestToRest<double> move{0, kFinal, 2.0};
   MinimumPeakOptions grid;
-  grid.family.method = SmoothMethod::grid;
-  grid.family.intervals = 24;  // coarse, for the test's time
+  grid.search.family.method = SmoothMethod::grid;
+  grid.search.family.intervals = 24;  // coarse, for the test's time
   MinimumPeakOptions refined;
-  refined.family.intervals = 24;
+  refined.search.family.intervals = 24;
   const auto old = minimum_peak_plan(paper_model(), move, grid);
   const auto now = minimum_peak_plan(paper_model(), move, refined);
   CHECK(old.plan.pieces() == 24);
@@ -84,6 +84,6 @@ TEST_CASE("the grid LP stays callable and the refined LP beats it", "[optimizati
   CHECK(now.plan.pieces() > 24);    // the knots crowded at the switches
   CHECK(now.peak < old.peak);
   // Finer knots than the conditioning allows are refused.
-  refined.family.finest = 1e-6;
+  refined.search.family.finest = 1e-6;
   CHECK_THROWS_AS(minimum_peak_plan(paper_model(), move, refined), InvalidInput);
 }

@@ -45,7 +45,7 @@ double end_distance(const Plan<double>& plan) {
 TEST_CASE("optimised plans end where asked, and a spline whose end control points moved is refused",
           "[optimization][end-check]") {
   MinimumPeakOptions options;
-  options.family.intervals = 24;  // coarser than the default, for the test's time
+  options.search.family.intervals = 24;  // coarser than the default, for the test's time
   const MinimumPeakResult best = minimum_peak_plan(paper_model(), kMove, options);
   // The check lets 1e-6 of the move (1.6e-6 rad) through; the optimum ends far closer, by its states and its torque:
   // within 1e-8 rad (measured 2e-10, the deflection rates' rounding at degree 10 on 24 intervals).
@@ -53,7 +53,7 @@ TEST_CASE("optimised plans end where asked, and a spline whose end control point
 
   // A candidate of the same family: the free control points on a ramp between the fixed ends.
   const int fixed = 2 * paper_model().modes() + 2;
-  const BSplineBasis<double> basis(2 * paper_model().modes() + 4, family_breakpoints(options.family));
+  const BSplineBasis<double> basis(2 * paper_model().modes() + 4, family_breakpoints(options.search.family));
   const int size = basis.size();
   Eigen::VectorXd points(size);
   for (int j = 0; j < size; ++j)

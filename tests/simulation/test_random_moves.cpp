@@ -116,9 +116,9 @@ ArmState<double> initial_state(const Case& c, const ModalModel<double>& model) {
 Plan<double> plan_case(const Case& c, const ModalModel<double>& model, const ArmState<double>& initial) {
   if (c.kind == Kind::rest_to_rest)
     return plan_rest_to_rest(model, RestToRest<double>{c.initial_angle, c.final_angle, c.duration});
-  ProfileOptions options;
+  StateToStateOptions options;
   options.hermite = c.kind == Kind::hermite;
-  return plan_state_to_state(model, initial, ArmState<double>::rest(c.final_angle, c.modes), c.duration, options);
+  return plan_state_to_state(model, {initial, ArmState<double>::rest(c.final_angle, c.modes), c.duration}, options);
 }
 
 // The size of the transfer in joint-angle units, each term weighed as the planner's end check weighs states
@@ -178,7 +178,7 @@ Outcome run(Case& c) {
     SimulationOptions options;
     options.relative_tolerance = 1e-12;  // 100x tighter than the default: some cases take 1e5 steps
     options.absolute_tolerance = 1e-14;
-    options.max_step = T / 100;
+    options.max_step_size = T / 100;
     const auto result = simulate(model, feedforward_law(plan), initial, {0.0, T}, options);
     const auto& end = result.samples.back();
     out.error = std::max(std::abs(end.angle - c.final_angle), std::abs(end.angle_rate) * T);

@@ -108,9 +108,12 @@ TEST_CASE("tolerances, step bounds and the torque limit are validated, naming th
   SimulationOptions steps;
   steps.max_steps = 0;
   CHECK_THROWS_WITH(simulate(plant(), kConstant, {}, times, steps), Contains("max_steps"));
-  SimulationOptions step;
-  step.max_step = -1;
-  CHECK_THROWS_WITH(simulate(plant(), kConstant, {}, times, step), Contains("max_step"));
+  for (const double bad : {-1.0, 0.0, std::numeric_limits<double>::infinity()}) {
+    SimulationOptions step;
+    step.max_step_size = bad;
+    CHECK_THROWS_WITH(simulate(plant(), kConstant, {}, times, step),
+                      Contains("max_step_size = ") && Contains("> 0 [s]"));
+  }
   CHECK_THROWS_WITH(simulate(plant(), TorqueLaw{}, {}, times), Contains("law"));
 }
 

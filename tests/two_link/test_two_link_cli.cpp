@@ -45,7 +45,7 @@ TEST_CASE("flexarm plan --params two_link_arm.yaml --to 90,90 --time 2: its CSV'
   };
   const auto model = flexarm::two_link::TwoLinkModel<double>::from_arm(flexarm::two_link::laboratory_two_link_arm(), 2);
   flexarm::simulation::SimulationOptions options;
-  options.max_step = 1e-4;  // one step a sample at most: the interpolated torque bends at every sample
+  options.max_step_size = 1e-4;  // one step a sample at most: the interpolated torque bends at every sample
   const auto run_result =
       flexarm::simulation::simulate_two_link(model, law, flexarm::two_link::TwoLinkState<double>::rest({0, 0}, 2),
                                              flexarm::simulation::uniform_times(0, 2, 200), options);

@@ -49,7 +49,7 @@ struct IdentificationOptions {
   SpectralEstimate estimate = SpectralEstimate::automatic;
   std::optional<double> period;  ///< [s], a whole number of samples; detected from the torque when absent
   int dropped_periods = 1;       ///< periods left out at the start (the start-up transient)
-  int welch_segment = 0;         ///< [samples]; 0: 2 / 9 of the record (8 segments, 50 % overlap)
+  std::optional<int> welch_segment;  ///< [samples]; when absent: 2 / 9 of the record (8 segments, 50 % overlap)
   int max_modes = 12;            ///< modes fitted in all (in the band, and just outside it)
   int max_evaluations = 2000;    ///< per Levenberg-Marquardt run
   TipSensor tip_sensor = TipSensor::none;

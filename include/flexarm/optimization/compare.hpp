@@ -56,17 +56,16 @@ struct CompareOptions {
   std::vector<double> frequency_errors{0.05, 0.10, 0.20};
   /// The curves' frequency errors (default -30 % .. +30 % in steps of 1 %).
   std::vector<double> curve_errors;
-  /// The LP family of the three optimised methods (the grid LP on 32 intervals: docs/optimization.md's numbers).
-  ProfileFamily family = [] {
-    ProfileFamily f;
-    f.method = SmoothMethod::grid;
-    f.intervals = 32;
-    return f;
+  /// The family the three optimised methods are sought in (smooth: the grid LP on 32 intervals, docs/optimization.md's
+  /// numbers; steps: the torque held over each period of control_rate [Hz], docs/optimal_profiles.md) and their
+  /// limits; its robustness is not read: minimum peak and minimum time take none, robust minimum time the band and
+  /// tolerance below.
+  SearchOptions search = [] {
+    SearchOptions s;
+    s.family.method = SmoothMethod::grid;
+    s.family.intervals = 32;
+    return s;
   }();
-  /// The family the three optimised methods are sought in; steps: the torque held over each period of
-  /// control_rate [Hz] (docs/optimal_profiles.md).
-  TorqueFamily torque_family = TorqueFamily::smooth;
-  double control_rate = 1000;
   /// Robust minimum time: band and tolerance, the latter as a fraction of the unshaped bang-bang's envelope under
   /// tau_ref (unshaped_bang_bang_tolerance()).
   double band = 0.15;
@@ -106,7 +105,7 @@ struct Comparison {
 /// @throws flexarm::InvalidInput for bad options (neither or both of torque_limit and duration, a non-positive
 ///         value, equal angles); InfeasibleLimits when an optimised method cannot meet its limits (e.g. a T shorter
 ///         than a shaper's own duration is reported by that method only: see MethodResult); LpError from CLP.
-Comparison compare_methods(const ModalModel<double>& model, const RestToRestAngles& move,
+Comparison compare_methods(const ModalModel<double>& model, const Travel<double>& move,
                            const CompareOptions& options);
 
 /// The residual (percent of the unshaped envelope under reference_torque, worst mode) of a torque history on
@@ -130,9 +129,9 @@ struct MatchedRobustness {
 
 /// For the move under torque_limit; the shaper sees its travel only.
 /// @throws as minimum_time_plan().
-MatchedRobustness matched_robustness(const ModalModel<double>& model, const RestToRestAngles& move,
+MatchedRobustness matched_robustness(const ModalModel<double>& model, const Travel<double>& move,
                                      double torque_limit, ShaperType shaper,
-                                     const ProfileFamily& family = CompareOptions{}.family, double tolerance = 0.05,
-                                     int band_samples = 9);
+                                     const ProfileFamily& family = CompareOptions{}.search.family,
+                                     double tolerance = 0.05, int band_samples = 9);
 
 }  // namespace flexarm::optimization

@@ -27,17 +27,6 @@
 
 namespace flexarm::optimization {
 
-/// A rest-to-rest move whose duration is not given: the search finds it (minimum time), or each method its own
-/// (compare_methods()).
-struct RestToRestAngles {
-  double initial_angle = 0;  ///< theta_i [rad]
-  double final_angle = 0;    ///< theta_f [rad]
-
-  static RestToRestAngles of(const RestToRest<double>& move) { return {move.initial_angle, move.final_angle}; }
-  double travel() const { return final_angle - initial_angle; }
-  RestToRest<double> with_duration(double duration) const { return {initial_angle, final_angle, duration}; }
-};
-
 /// The envelope of the residual the unshaped rigid bang-bang under tau_ref leaves in an undamped mode of frequency
 /// omega and input gain g, 4 tau_ref |g| / omega^2 (its residual is 4 tau_ref |g| sin^2(omega T_b / 4) / omega^2).
 /// Every residual percentage is measured against it at the plant's own frequency (the percentage vibration of
@@ -59,7 +48,7 @@ struct RobustnessBand {
   /// When `tolerance` is empty: V in (0, 1), the tolerance as V x the unshaped rigid bang-bang's envelope
   /// unshaped_envelope() (tau_ref: tau_max for minimum time, the rigid floor 4 J |dtheta| / T^2 for minimum peak),
   /// with the band B in (0, 0.5].
-  double fraction = 0;
+  std::optional<double> fraction;
   /// Sides of the inscribed polygon that bounds each complex amplitude (>= 4); its circumradius is the tolerance.
   int polygon = 12;
 
@@ -89,13 +78,14 @@ enum class SmoothMethod {
 /// The spline family and the LP grid.
 struct ProfileFamily {
   SmoothMethod method = SmoothMethod::refined;
-  /// Knot intervals: the uniform ones beside the crowded knots (refined; 0: 96, 1.6 % above the piecewise-constant
-  /// optimum on the paper's example), or all of them (grid; 0: 64, within 4 %).
-  int intervals = 0;
+  /// Knot intervals: the uniform ones beside the crowded knots (refined; when absent 96, 1.6 % above the
+  /// piecewise-constant optimum on the paper's example), or all of them (grid; when absent 64, within 4 %).
+  std::optional<int> intervals;
   /// refined: the shortest knot interval at a switch, as a fraction of T (knots at +-1, 2, 4, ... of it; finer ones
   /// make the LP's rows ill-conditioned, as the torque's terms grow as 1 / (omega_n T h)^(2 n_e)).
   double finest = 4e-3;
-  int degree = 0;      ///< spline degree (0: 2 n_e + 4 for grid, the torque rate continuous; 2 n_e + 8 for refined)
+  /// Spline degree (when absent: 2 n_e + 4 for grid, the torque rate continuous; 2 n_e + 8 for refined).
+  std::optional<int> degree;
   int grid = 12;       ///< torque constraint points per interval (peaks between them are added by refinement)
   int refinements = 6; ///< rounds of adding the peaks the grid missed
   /// Knot grading a in [0, 1): breakpoints x_k = u - a sin(4 pi u) / (4 pi), u = k / intervals, so that the
@@ -124,16 +114,21 @@ struct FrequencyResidual {
 /// The frequency errors every optimal result reports: -20, -10, -5, +5, +10, +20 %.
 const std::vector<double>& reported_frequency_errors();
 
-struct MinimumPeakOptions {
+/// What minimum peak and minimum time share: the family searched, its limits and the LPs' budget.
+struct SearchOptions {
   TorqueFamily torque_family = TorqueFamily::smooth;
-  double control_rate = 1000;  ///< steps family: the control rate [Hz]; T must be a whole number of periods
+  double control_rate = 1000;  ///< steps family: the control rate [Hz]; T is a whole number of periods
   ProfileFamily family;        ///< smooth family: the spline and its LP grid
   std::optional<double> rate_limit;          ///< |d tau_d / dt| <= rate_limit [N m / s]
-  std::optional<double> torque_limit;        ///< when given: throw InfeasibleLimits if the optimum exceeds it
   std::optional<RobustnessBand> robustness;  ///< specified-insensitivity constraints
-  /// steps family: the most simplex iterations its LPs may take together, a bound on the solve time (none: no
-  /// bound); spent, the search throws LpError naming CLP's status.
+  /// steps family: the most simplex iterations its LPs may take together (over a minimum-time search: all of
+  /// them), a bound on the solve time (none: no bound); spent, the search throws LpError naming CLP's status.
   std::optional<int> iteration_limit;
+};
+
+struct MinimumPeakOptions {
+  SearchOptions search;
+  std::optional<double> torque_limit;  ///< when given: throw InfeasibleLimits if the optimum exceeds it
 };
 
 struct MinimumPeakResult {
@@ -181,14 +176,9 @@ PiecewiseConstantOptimum minimum_peak_piecewise_constant(const ModalModel<double
 
 struct MinimumTimeOptions {
   double torque_limit = 1;            ///< tau_max [N m], > 0
-  TorqueFamily torque_family = TorqueFamily::smooth;
-  double control_rate = 1000;         ///< steps family: the control rate [Hz]; T is a whole number of periods
-  std::optional<double> rate_limit;   ///< [N m / s]
-  std::optional<RobustnessBand> robustness;
-  ProfileFamily family;
+  SearchOptions search;
   double relative_tolerance = 1e-3;   ///< on T
   double longest = 1e3;               ///< give up above this T [s]
-  std::optional<int> iteration_limit;  ///< steps family: as MinimumPeakOptions::iteration_limit, over the search
 };
 
 struct MinimumTimeResult {
@@ -203,7 +193,7 @@ struct MinimumTimeResult {
 /// in the smooth family to relative_tolerance on T, or in the steps family exactly (the fewest control periods).
 /// @throws flexarm::InvalidInput for tau_max <= 0, equal angles or other bad input; InfeasibleLimits when no T up
 ///         to `longest` meets the limits (e.g. an unmeetable band or tolerance); LpError when CLP fails.
-MinimumTimeResult minimum_time_plan(const ModalModel<double>& model, const RestToRestAngles& move,
+MinimumTimeResult minimum_time_plan(const ModalModel<double>& model, const Travel<double>& move,
                                     const MinimumTimeOptions& requested);
 
 }  // namespace flexarm::optimization

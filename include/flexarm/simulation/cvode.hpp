@@ -11,6 +11,7 @@
 #include <exception>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,11 +47,11 @@ class Cvode {
     double absolute_tolerance = 1e-12;
     Method method = Method::bdf;
     long max_steps = 1'000'000;  ///< for the object's whole life, over every advance() and re-initialisation
-    double max_step = 0;         ///< 0: no limit (CVODE's default)
+    std::optional<double> max_step_size;  ///< the largest step [s]; none: no limit (CVODE's default)
   };
 
   /// @throws flexarm::InvalidInput when size < 1, a tolerance is not finite and > 0, max_steps < 1,
-  ///         or max_step is negative or not finite.
+  ///         or max_step_size is given and not finite and > 0.
   /// @throws SimulationError when a SUNDIALS object cannot be created or configured.
   Cvode(int size, Rhs rhs, Jacobian jacobian, const Settings& settings);
   ~Cvode();

@@ -34,8 +34,8 @@ struct SimulationOptions {
   long max_steps = 1'000'000;
   /// |tau| <= torque_limit (saturation of the actuator), > 0 when given.
   std::optional<double> torque_limit;
-  /// Largest step CVODE may take [s]; 0: no limit (CVODE's default).
-  double max_step = 0;
+  /// Largest step CVODE may take [s]; none: no limit (CVODE's default).
+  std::optional<double> max_step_size;
   /// Times where the torque law may be discontinuous (e.g. the end T of a plan): CVODE stops exactly there
   /// and restarts, instead of stepping across the kink. Any order; those outside the sample span are ignored.
   std::vector<double> breakpoints;
