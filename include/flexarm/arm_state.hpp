@@ -34,8 +34,9 @@ template <class Scalar = double, int Modes = Eigen::Dynamic>
 struct PlanSample {
   using Vector = Eigen::Matrix<Scalar, Modes, 1>;
   Scalar time{0};
-  Scalar torque{0};              ///< tau_d
-  Scalar torque_rate{0};         ///< d tau_d / dt
+  Scalar torque{0};              ///< tau: tau_d plus friction_torque, the total the drive applies
+  Scalar friction_torque{0};     ///< tau_f: the joint friction the plan compensates (docs/friction.md)
+  Scalar torque_rate{0};         ///< d tau / dt
   Scalar output{0};              ///< y_d, the design output
   Scalar output_rate{0};         ///< y_d'
   Scalar angle{0};               ///< theta, the pinned angle

@@ -12,6 +12,9 @@
 /// Planning (which allocates and may throw) samples every quantity exactly at Chebyshev-Lobatto points and
 /// stores Chebyshev coefficients; evaluating a plan at a time t is then allocation-free, noexcept and costs
 /// O(degree) per quantity.
+///
+/// A model with joint friction gets a plan that commands tau = tau_d + tau_f, tau_f the friction along the plan's
+/// own nominal joint rate (plan_friction.hpp, docs/friction.md): the nominal motion is the frictionless one.
 #pragma once
 
 #include <Eigen/Core>
@@ -30,6 +33,7 @@
 #include "flexarm/held_torque.hpp"
 #include "flexarm/modal_model.hpp"
 #include "flexarm/operator_polynomial.hpp"
+#include "flexarm/plan_friction.hpp"
 #include "flexarm/plan_layout.hpp"
 #include "flexarm/plan_rows.hpp"
 #include "flexarm/plan_sums.hpp"
@@ -86,6 +90,8 @@ class Plan {
        const State& final_state)
       : model_(model), duration_(steps.duration()), degree_(1), robust_order_(1), design_(design_output(model)),
         held_(model_, steps, initial) {
+    detail::require(model_.friction().is_zero(), "viscous_friction", model_.friction().viscous(),
+                    "0 for a held-torque plan (a torque held over a tick cannot follow the friction of its rate)");
     detail::validate_state(final_state, model_.modes(), "final");
     const StateHistory<Scalar, Modes> history = held_.history(model_);
     degree_ = history.degree;
@@ -123,7 +129,9 @@ class Plan {
                                       error);
   }
 
-  /// max |tau_d| over [0, T].
+  /// The joint friction a plan compensates and the rate it follows (empty without friction).
+  const detail::PlanFriction<Scalar>& friction() const noexcept { return friction_; }
+  /// max |tau_d| over [0, T] (the design torque, without its friction part).
   Scalar peak_torque() const noexcept { return peak_torque_; }
   /// The Chebyshev coefficients of every quantity (rows as kQuantities); piece p takes columns
   /// p (degree + 1) .. p (degree + 1) + degree, in its local u = 2 (t - t_p) / (t_(p+1) - t_p) - 1.
@@ -138,14 +146,17 @@ class Plan {
     fill_plan_table(*this, storage);  // found by argument-dependent lookup in flexarm::embedded
   }
 
-  /// tau_d(t): one Clenshaw recurrence, zero outside [0, T] and for a non-finite t.
+  /// tau(t) = tau_d(t) + tau_f(t): one Clenshaw recurrence (two with friction), zero outside [0, T] and for a
+  /// non-finite t.
   Scalar torque(const Scalar& t) const noexcept {
     if (!(t >= 0 && t <= duration_)) return Scalar(0);
     if (!held_.empty()) return held_.level(held_.tick_at(t));
     const int piece = piece_at(t);
     const Eigen::Index width = degree_ + 1;
+    const Scalar u = local_u(piece, t);
     return boost::math::chebyshev_clenshaw_recurrence(torque_coefficients_.data() + piece * width,
-                                                      static_cast<std::size_t>(width), local_u(piece, t));
+                                                      static_cast<std::size_t>(width), u) +
+           friction_at(piece, u, t);
   }
 
   /// tau_d, theta_c,d and theta_c,d' at time t: the three rows eq. (15) needs, tabulated on their own so that a
@@ -164,18 +175,11 @@ class Plan {
       piece = piece_at(t);
       u = local_u(piece, t);
     }
-    // Clenshaw's recurrence on the three rows at once: three independent chains, no basis vector.
     const Eigen::Index count = degree_ + 1;
-    const auto table = control_coefficients_.middleCols(piece * count, count);
-    Eigen::Matrix<Scalar, 3, 1> next = Eigen::Matrix<Scalar, 3, 1>::Zero(), after = next;
-    for (Eigen::Index k = count - 1; k >= 1; --k) {
-      const Eigen::Matrix<Scalar, 3, 1> current = table.col(k) + 2 * u * next - after;
-      after = next;
-      next = current;
-    }
-    const Eigen::Matrix<Scalar, 3, 1> values = table.col(0) / 2 + u * next - after;
+    const Eigen::Matrix<Scalar, 3, 1> values =
+        detail::clenshaw_three_rows(control_coefficients_.middleCols(piece * count, count), u);
     const bool inside = t >= 0 && t <= duration_;
-    return {inside ? values(0) : Scalar(0), values(1), values(2)};
+    return {inside ? values(0) + friction_at(piece, u, t) : Scalar(0), values(1), values(2)};
   }
 
   /// The reference of tick k of a held-torque plan, with no floating-point time: level k (zero outside 0..N-1) and
@@ -228,6 +232,7 @@ class Plan {
     }
     out.time = t;
     detail::load_sample(values, out, layout());
+    out.friction_torque = Scalar(0);
     if (status != EvalStatus::ok) {
       // Held at the boundary state: no torque, the modes in free motion (at rest for rest-to-rest plans).
       out.torque = out.torque_rate = out.angle_acceleration = Scalar(0);
@@ -237,6 +242,7 @@ class Plan {
     }
     set_clamped_and_tip_angles(model_, out);  // eqs. (4), (5)
     set_motor_angle(model_, out);
+    if (status == EvalStatus::ok) friction_.add_to(model_.input_gains(), piece, t >= duration_, out);
     return status;
   }
 
@@ -307,13 +313,15 @@ class Plan {
       coefficients_.middleCols(piece * (nodes + 1), nodes + 1) =
           detail::chebyshev_from_lobatto<Scalar, kQuantities>(values);
     }
-    finish_table(profile.symmetric && piece_count == 1 && !model_.is_damped());
+    const bool split = split_at_rate_zeros();
+    finish_table(profile.symmetric && piece_count == 1 && !split && !model_.is_damped());
   }
 
   void tabulate(const StateHistory<Scalar, Modes>& history) {
     breakpoints_ = history.breakpoints;
     Sample sample = make_sample();
     detail::tabulate_history(model_, design_, history, sample, coefficients_);
+    split_at_rate_zeros();
     finish_table(false);
   }
 
@@ -339,6 +347,16 @@ class Plan {
     if (parity_split_) detail::split_by_parity(coefficients_, odd_table_, even_table_, odd_constants_, degree_, rows);
     torque_coefficients_ = coefficients_.row(rows.torque()).transpose();
     detail::control_rows(rows, coefficients_, control_coefficients_);
+    friction_.friction = model_.friction();
+    if (!friction_.empty()) friction_.set_rows(model_.input_gains(), rows, degree_, coefficients_, pieces());
+  }
+
+  /// Breakpoints at the zeros of the joint rate, where dry friction steps (plan_friction.hpp); true if any.
+  bool split_at_rate_zeros() {
+    return detail::PlanFriction<Scalar>::split(model_, layout(), degree_, coefficients_, breakpoints_);
+  }
+  Scalar friction_at(int piece, const Scalar& u, const Scalar& t) const noexcept {  // tau_f, t in [0, T]
+    return friction_.torque_at(piece, degree_ + 1, u, t >= duration_);
   }
 
   /// The piece holding t in [0, T]: the later one at a breakpoint, and within boundary_slack(T) below it.
@@ -357,6 +375,7 @@ class Plan {
     using std::abs;
     initial_ = boundary_state(Scalar(-1));
     final_ = boundary_state(Scalar(1));
+    friction_.stops = final_state.angle_rate + model_.input_gains().dot(final_state.deflection_rate) == 0;
     detail::check_end_states(model_, *this, initial, final_state);
     if (!held_.empty()) {
       for (const Scalar& level : held_.levels()) peak_torque_ = std::max(peak_torque_, Scalar(abs(level)));
@@ -395,6 +414,7 @@ class Plan {
   State initial_;
   State final_;
   Scalar peak_torque_{0};
+  detail::PlanFriction<Scalar> friction_;  // empty without joint friction
 };
 
 }  // namespace flexarm

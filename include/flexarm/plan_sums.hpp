@@ -54,6 +54,19 @@ void parity_split_values(const OddTable& odd_table, const EvenTable& even_table,
   values.tail(even_table.rows()) = even_values;
 }
 
+/// Clenshaw's recurrence on the three rows of `table` (the control rows, one piece) at u at once: three independent
+/// chains, no basis vector.
+template <class Table, class Scalar>
+Eigen::Matrix<Scalar, 3, 1> clenshaw_three_rows(const Table& table, const Scalar& u) noexcept {
+  Eigen::Matrix<Scalar, 3, 1> next = Eigen::Matrix<Scalar, 3, 1>::Zero(), after = next;
+  for (Eigen::Index k = table.cols() - 1; k >= 1; --k) {
+    const Eigen::Matrix<Scalar, 3, 1> current = table.col(k) + 2 * u * next - after;
+    after = next;
+    next = current;
+  }
+  return table.col(0) / 2 + u * next - after;
+}
+
 /// A sample sums at most sum |c_k| per row (|T_k(u)| <= 1), Clenshaw's recurrence up to (degree + 1) times that:
 /// the bound must be finite too, or a sample could overflow although every coefficient is finite.
 /// @throws NumericalLimit when it is not.

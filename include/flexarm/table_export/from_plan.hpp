@@ -51,6 +51,15 @@ TableShape table_shape(const Plan<double, PlanModes>& plan) noexcept {
   return shape;
 }
 
+/// A plan table holds polynomial rows only: the friction law a plan adds to tau_d (plan_friction.hpp) is not among
+/// them, and a table without it would command tau_d alone. @throws InvalidInput for a plan with joint friction.
+template <int PlanModes>
+void check_no_friction(const Plan<double, PlanModes>& plan) {
+  flexarm::detail::require(plan.friction().empty(), "viscous_friction", plan.model().friction().viscous(),
+                           "0 (with coulomb_friction and static_friction) for a plan table: a table holds no "
+                           "joint friction law (docs/friction.md)");
+}
+
 /// Coefficient k of piece p of every row as the table stores it, in double: the plan's column (already in the
 /// table's order, plan_layout.hpp), with k = 0 the constant term c_0 / 2 (an exact halving). Writes shape.rows()
 /// values.
@@ -125,6 +134,7 @@ void check_range(const Plan<double, PlanModes>& plan, const TableShape& shape) {
 template <class Scalar, int Modes, int Pieces, int Coefficients, int PlanModes>
 void fill_plan_table(const Plan<double, PlanModes>& plan, PlanTable<Scalar, Modes, Pieces, Coefficients>& table) {
   using Table = PlanTable<Scalar, Modes, Pieces, Coefficients>;
+  detail::check_no_friction(plan);
   const detail::TableShape shape = detail::table_shape(plan);
   detail::check_capacity(shape, Modes, Pieces, Coefficients);
   detail::check_range<Scalar>(plan, shape);

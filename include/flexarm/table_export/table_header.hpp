@@ -165,6 +165,7 @@ template <int PlanModes>
 std::string plan_table_header(const Plan<double, PlanModes>& plan, const std::string& name, TableScalar scalar) {
   validate_identifier(name);
   if (plan.held_torque()) return detail::held_torque_table_header(plan, name, scalar);
+  detail::check_no_friction(plan);
   const detail::TableShape shape = detail::table_shape(plan);
   if (scalar == TableScalar::float32) {
     detail::check_range<float>(plan, shape);
