@@ -69,7 +69,8 @@ py::dict plan_sample(const Plan<double>& plan, const py::object& t) {
   std::vector<py::ssize_t> mode_shape = shape;
   mode_shape.push_back(n);
   const char* scalar_keys[] = {"t",       "tau",         "tau_dot", "y",          "y_dot",   "theta",
-                               "theta_dot", "theta_ddot", "theta_c", "theta_c_dot", "y_tip", "y_tip_dot"};
+                               "theta_dot", "theta_ddot", "theta_c", "theta_c_dot", "y_tip", "y_tip_dot",
+                               "tau_friction"};
   const char* mode_keys[] = {"delta", "delta_dot", "delta_ddot"};
   constexpr std::size_t kScalarKeys = sizeof scalar_keys / sizeof *scalar_keys;
   std::vector<py::array_t<double>> columns;
@@ -98,7 +99,8 @@ py::dict plan_sample(const Plan<double>& plan, const py::object& t) {
                                sample.clamped_angle,
                                sample.clamped_angle_rate,
                                sample.tip_angle,
-                               sample.tip_angle_rate};
+                               sample.tip_angle_rate,
+                               sample.friction_torque};
       for (std::size_t k = 0; k < kScalarKeys; ++k) column[k][j] = values[k];
       const auto row = static_cast<std::size_t>(n) * j;
       for (int i = 0; i < n; ++i) {
@@ -109,7 +111,8 @@ py::dict plan_sample(const Plan<double>& plan, const py::object& t) {
     }
   }
   py::dict result;
-  for (std::size_t k = 0; k < kScalarKeys; ++k) {
+  const bool friction = !plan.friction().empty();  // tau_friction only for a plan that compensates friction
+  for (std::size_t k = 0; k < kScalarKeys - (friction ? std::size_t{0} : std::size_t{1}); ++k) {
     if (scalar)
       result[scalar_keys[k]] = py::float_(column[k][0]);
     else
@@ -129,7 +132,7 @@ const char* const kSampleDoc =
     "sample(t) -> dict\n\n"
     "Every quantity of the plan at time(s) t [s], keyed as the CSV columns of `flexarm plan`: t, tau, y, theta,\n"
     "theta_dot, theta_c, theta_c_dot, y_tip, delta, delta_dot, and also tau_dot, y_dot, theta_ddot, y_tip_dot,\n"
-    "delta_ddot. For a float t the scalar quantities are floats; for an array t they are arrays of t's shape.\n"
+    "delta_ddot; with joint friction also tau_friction, tau's friction part (tau is the total). For a float t the scalar quantities are floats; for an array t they are arrays of t's shape.\n"
     "delta, delta_dot and delta_ddot have one more axis, of length `modes` (shape t.shape + (modes,)).\n"
     "Outside [0, T] the plan holds its boundary state with zero torque; y_tip is NaN without tip gains.";
 

@@ -29,7 +29,7 @@ void clenshaw_block(const double* const* coefficients, std::size_t length, const
 }  // namespace
 
 void torque_batch(const Plan<double>& plan, const double* times, double* out, std::size_t count) noexcept {
-  if (plan.held_torque()) {  // stored levels, by the tick rule: nothing to interpolate
+  if (plan.held_torque() || !plan.friction().empty()) {  // stored levels; or the friction law on top of tau_d
     for (std::size_t j = 0; j < count; ++j) out[j] = plan.torque(times[j]);
     return;
   }

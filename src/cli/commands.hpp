@@ -72,6 +72,7 @@ struct SimulateOptions {
   std::optional<double> disturbance_time;     ///< start of a torque pulse on the plant [s]
   std::optional<double> disturbance_impulse;  ///< its impulse [N m s] (over simulation::TorquePulse's width)
   std::optional<double> replan_at;            ///< replan from the plant's state at this time [s]
+  bool no_friction_compensation = false;      ///< plan without the friction part tau_f (docs/friction.md)
 };
 
 /// --format's value checked against the command's formats: `format`, or the first allowed when it is empty.

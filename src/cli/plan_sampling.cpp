@@ -91,8 +91,10 @@ Plan<double> make_plan(const ModalModel<double>& model, const PlanOptions& optio
   }
 }
 
-std::vector<std::string> plan_columns(int modes, bool motor) {
-  std::vector<std::string> columns = {"t", "tau", "y", "theta", "theta_dot", "theta_c", "theta_c_dot"};
+std::vector<std::string> plan_columns(int modes, bool motor, bool friction) {
+  std::vector<std::string> columns = {"t", "tau"};
+  if (friction) columns.emplace_back("tau_friction");  // tau's friction part (docs/friction.md)
+  columns.insert(columns.end(), {"y", "theta", "theta_dot", "theta_c", "theta_c_dot"});
   if (motor) columns.insert(columns.end(), {"theta_m", "theta_m_dot"});
   columns.emplace_back("y_tip");
   for (int i = 1; i <= modes; ++i) columns.push_back("delta_" + std::to_string(i));
@@ -116,7 +118,7 @@ bool torque_vanishes_at_rest(const Plan<double>& plan, const std::string& profil
 
 PlanRows::PlanRows(const Plan<double>& plan, const PlanOptions& move)
     : plan_(plan),
-      columns_(plan_columns(plan.model().modes(), plan.model().has_hub_gains())),
+      columns_(plan_columns(plan.model().modes(), plan.model().has_hub_gains(), !plan.friction().empty())),
       motor_(plan.model().has_hub_gains()),  // an elastic joint: theta_m differs from theta_c
       sample_(plan.make_sample()) {
   const int n = plan.model().modes();
@@ -148,9 +150,10 @@ PlanSample<double> PlanRows::exact_end(double t, const ArmState<double>& state) 
   return sample;
 }
 
-void PlanRows::load(const PlanSample<double>& sample, double torque, double* cell) const {
+void PlanRows::load(const PlanSample<double>& sample, double torque, double friction, double* cell) const {
   *cell++ = sample.time;
   *cell++ = torque;
+  if (!plan_.friction().empty()) *cell++ = friction;
   *cell++ = sample.output;
   *cell++ = sample.angle;
   *cell++ = sample.angle_rate;
@@ -172,12 +175,14 @@ void PlanRows::row(double t, double* out) {
     PlanSample<double>& end = before ? *start_ : *end_;
     end.time = t;
     const bool inside = t >= 0 && t <= plan_.duration();
-    load(end, zero_end_torque_ || !inside ? 0.0 : plan_.torque(t), out);
+    // (the end sample is evaluated at 0 or T: its friction part is the plan's there, the breakaway or the stop)
+    const double friction = inside ? end.friction_torque : 0.0;
+    load(end, !inside ? 0.0 : zero_end_torque_ ? friction : plan_.torque(t), friction, out);
     return;
   }
   plan_.evaluate(t, sample_);
   // The real-time evaluator a controller calls (equal to sample.torque up to rounding).
-  load(sample_, plan_.torque(t), out);
+  load(sample_, plan_.torque(t), sample_.friction_torque, out);
 }
 
 Table plan_table(const Plan<double>& plan, const PlanOptions& move, const std::vector<double>& times) {

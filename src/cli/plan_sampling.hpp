@@ -22,8 +22,9 @@ struct OptimalReport;
 Plan<double> make_plan(const ModalModel<double>& model, const PlanOptions& options, OptimalReport* optimal = nullptr);
 
 /// t,tau,y,theta,theta_dot,theta_c,theta_c_dot,y_tip,delta_1..delta_N,delta_dot_1..delta_dot_N; behind an elastic
-/// joint (`motor`) theta_m,theta_m_dot (the motor angle, docs/elastic_joint.md) after theta_c_dot.
-std::vector<std::string> plan_columns(int modes, bool motor = false);
+/// joint (`motor`) theta_m,theta_m_dot (the motor angle, docs/elastic_joint.md) after theta_c_dot; with joint
+/// friction (`friction`) tau_friction, tau's friction part (docs/friction.md), after tau.
+std::vector<std::string> plan_columns(int modes, bool motor = false, bool friction = false);
 
 /// The rows of a plan, one time at a time, as plan_columns() orders them: the library's evaluator, except at and
 /// beyond the ends, where the move's own states are printed exactly (the angle asked for and zeros at a rest end,
@@ -39,7 +40,7 @@ class PlanRows {
   void row(double t, double* out);
 
  private:
-  void load(const PlanSample<double>& sample, double torque, double* cell) const;
+  void load(const PlanSample<double>& sample, double torque, double friction, double* cell) const;
   PlanSample<double> exact_end(double t, const ArmState<double>& state) const;
 
   const Plan<double>& plan_;

@@ -175,6 +175,9 @@ void add_simulate_options(CLI::App& app, cli::SimulateOptions& sim) {
       ->check(non_negative)->group(control)->type_name("S");
   app.add_option("--torque-limit", sim.torque_limit, "actuator saturation |tau| <= LIMIT [N m]")
       ->check(positive)->group(control)->type_name("LIMIT");
+  app.add_flag("--no-friction-compensation", sim.no_friction_compensation,
+               "plan without the joint friction part tau_f (docs/friction.md)")
+      ->group(control);
   const char* replanning = "Disturbance and replanning (docs/state_to_state.md)";
   app.add_option("--disturbance-time", sim.disturbance_time, "start of a 1 ms torque pulse on the plant, in [0, T) [s]")
       ->group(replanning)->type_name("S");

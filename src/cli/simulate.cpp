@@ -209,7 +209,10 @@ void run_simulate(const CommonOptions& common, const PlanOptions& options, const
   if (options.profile != "min-time") plan_times(options, sim.settle);  // a grid too large fails before any work
   const ArmInput input = load_arm(common.params_file, common.overrides);
   const ArmModel model = build_model(input, planned_modes(input, common.modes, options));
-  const Plan<double> plan = make_plan(model.modal(), options);
+  // --no-friction-compensation: the plan of the same model without its friction part tau_f (docs/friction.md).
+  const ModalModel<double> planned = sim.no_friction_compensation ? model.modal().with_friction(JointFriction<double>())
+                                                                  : model.modal();
+  const Plan<double> plan = make_plan(planned, options);
   const std::vector<double> times = plan_times(plan.duration(), options.rate, sim.settle);
 
   const ArmInput plant_description = plant_input(input, sim);

@@ -314,6 +314,7 @@ std::vector<double> unshaped_bang_bang_tolerance(const ModalModel<double>& model
 MinimumPeakResult minimum_peak_plan(const ModalModel<double>& model, const RestToRest<double>& move,
                                     const MinimumPeakOptions& requested) {
   detail::validate_move(model, move);
+  internal::validate_no_friction(model);
   internal::validate_limit(requested.rate_limit, "rate_limit", "N m/s");
   internal::validate_limit(requested.torque_limit, "torque_limit", "N m");
   const double travel = move.final_angle - move.initial_angle;

@@ -11,6 +11,7 @@
 #include "flexarm/residual_vibration.hpp"
 #include "flexarm/torque_steps.hpp"
 #include "steps_problem.hpp"
+#include "validation.hpp"
 
 namespace flexarm::optimization {
 
@@ -87,6 +88,7 @@ MinimumPeakResult steps_result(const ModalModel<double>& model, const RestToRest
 
 MinimumPeakResult minimum_peak_steps(const ModalModel<double>& model, const RestToRest<double>& move,
                                      const MinimumPeakOptions& options) {
+  internal::validate_no_friction(model);
   const int N = steps_in(move.duration, options.control_rate, model.modes());
   const double T = move.duration, travel = move.final_angle - move.initial_angle;
   const double floor = 4 * model.total_inertia() * std::abs(travel) / (T * T);

@@ -85,7 +85,17 @@ void validate_limit(const std::optional<double>& limit, const std::string& field
     detail::require(std::isfinite(*limit) && *limit > 0, field, *limit, "a finite value > 0 [" + unit + "]");
 }
 
+void validate_no_friction(const ModalModel<double>& model) {
+  const JointFriction<double>& friction = model.friction();
+  const std::string allowed = "0 for an optimal profile (its torque limit bounds the design torque, not its friction "
+                              "part; docs/friction.md)";
+  detail::require(friction.viscous() == 0, "viscous_friction", friction.viscous(), allowed);
+  detail::require(friction.coulomb() == 0, "coulomb_friction", friction.coulomb(), allowed);
+  detail::require(friction.static_friction() == 0, "static_friction", friction.static_friction(), allowed);
+}
+
 void validate_angles(const ModalModel<double>& model, const RestToRestAngles& move) {
+  validate_no_friction(model);
   // The core's checks do not depend on the duration: any valid one stands in for the duration still to be found.
   detail::validate_move(model, move.with_duration(1.0));
   detail::require(move.final_angle != move.initial_angle, "final_angle", move.final_angle,

@@ -40,6 +40,11 @@ void validate_control_rate(double rate, const ModalModel<double>& model);
 /// An optional limit, when given, is finite and > 0 (`unit`: its unit, as "N m").
 void validate_limit(const std::optional<double>& limit, const std::string& field, const std::string& unit);
 
+/// The optimal profiles bound the design torque tau_d: a model with joint friction, whose plans command tau_d + tau_f
+/// (docs/friction.md), is refused rather than planned against a limit its total torque could exceed.
+/// @throws InvalidInput naming viscous_friction (or coulomb_friction, static_friction) when the model has friction.
+void validate_no_friction(const ModalModel<double>& model);
+
 /// The core's checks of a rest-to-rest move (detail::validate_move) on a move whose duration is still open, and a
 /// non-zero travel (a move of zero length has no duration to find).
 void validate_angles(const ModalModel<double>& model, const RestToRestAngles& move);
