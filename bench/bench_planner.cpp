@@ -133,10 +133,9 @@ void torque_response_quadrature(benchmark::State& state) {
 }
 BENCHMARK(torque_response_quadrature)->Arg(3)->Arg(10)->Arg(20)->Unit(benchmark::kMicrosecond);
 
-template <int Modes>
-void evaluate_flexarm(benchmark::State& state) {
-  const auto model = flexarm::ModalModel<double, Modes>::from_arm(flexarm::paper_arm<double>(), 3);
-  const auto plan = flexarm::plan_rest_to_rest(model, flexarm::RestToRest<double>{0, kQuarterTurn, 2.0});
+/// A full sample every millisecond of `plan`, round and round.
+template <class PlanType>
+void evaluate_every_millisecond(benchmark::State& state, const PlanType& plan) {
   auto sample = plan.make_sample();
   double t = 0;
   for (auto _ : state) {
@@ -144,6 +143,12 @@ void evaluate_flexarm(benchmark::State& state) {
     benchmark::DoNotOptimize(sample);
     t = t < 2.0 ? t + 1e-3 : 0.0;
   }
+}
+
+template <int Modes>
+void evaluate_flexarm(benchmark::State& state) {
+  const auto model = flexarm::ModalModel<double, Modes>::from_arm(flexarm::paper_arm<double>(), 3);
+  evaluate_every_millisecond(state, flexarm::plan_rest_to_rest(model, flexarm::RestToRest<double>{0, kQuarterTurn, 2.0}));
 }
 BENCHMARK(evaluate_flexarm<Eigen::Dynamic>)->Name("evaluate_full_sample/dynamic_modes:3");
 BENCHMARK(evaluate_flexarm<3>)->Name("evaluate_full_sample/fixed_modes:3");
@@ -157,6 +162,32 @@ void evaluate_torque_flexarm(benchmark::State& state) {
   }
 }
 BENCHMARK(evaluate_torque_flexarm)->Name("evaluate_torque_only/modes:3");
+
+// The same plan and evaluation for a joint with friction (docs/friction.md: b = 0.02, F_c = 0.1, F_s = 0.15,
+// v_s = 0.05), beside the frictionless ones above: planning finds the rate's zero crossings, a sample adds the law.
+flexarm::ModalModel<double> model_with_friction() {
+  flexarm::FrictionData<double> data;
+  data.viscous = 0.02;
+  data.coulomb = 0.1;
+  data.static_friction = 0.15;
+  data.stribeck_velocity = 0.05;
+  return model_with(3).with_friction(flexarm::JointFriction<double>(data));
+}
+
+void plan_with_friction(benchmark::State& state) {
+  const auto model = model_with_friction();
+  for (auto _ : state) {
+    auto plan = flexarm::plan_rest_to_rest(model, flexarm::RestToRest<double>{0, kQuarterTurn, 2.0});
+    benchmark::DoNotOptimize(plan.peak_torque());
+  }
+}
+BENCHMARK(plan_with_friction)->Name("plan_flexarm/friction/3")->Unit(benchmark::kMicrosecond);
+
+void evaluate_with_friction(benchmark::State& state) {
+  evaluate_every_millisecond(
+      state, flexarm::plan_rest_to_rest(model_with_friction(), flexarm::RestToRest<double>{0, kQuarterTurn, 2.0}));
+}
+BENCHMARK(evaluate_with_friction)->Name("evaluate_full_sample/friction/dynamic_modes:3");
 
 void evaluate_control_reference(benchmark::State& state) {
   const auto plan = flexarm::plan_rest_to_rest(model_with(3), flexarm::RestToRest<double>{0, kQuarterTurn, 2.0});
