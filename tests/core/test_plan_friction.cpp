@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "flexarm/flexarm.hpp"
+#include "flexarm/table_export/table_header.hpp"
 #include "paper_model.hpp"
 
 namespace {
@@ -195,7 +196,7 @@ TEST_CASE("a plan table and a held-torque plan refuse joint friction they cannot
                     Contains("viscous_friction") && Contains("0.02") && Contains("plan table"));
   CHECK_THROWS_WITH(flexarm::embedded::plan_table_header(plan, "friction_plan", flexarm::embedded::TableScalar::float32),
                     Contains("viscous_friction"));
-  const flexarm::TorqueSteps<double> steps{0.5, {0.1, -0.1}};
+  const flexarm::TorqueSteps<double> steps{0.01, {0.1, -0.1}};  // a period below the third mode's
   CHECK_THROWS_WITH(flexarm::plan_torque_steps(model, steps, 0.0, 0.0), Contains("viscous_friction") &&
                                                                             Contains("held-torque plan"));
 }
