@@ -38,7 +38,7 @@ foreach(modes 3 10)
     add_test(NAME firmware_samples_${modes}_${scalar}
       COMMAND ${CMAKE_COMMAND} -DQEMU=${FLEXARM_QEMU_ARM} -DNM=${FLEXARM_ARM_NM}
         -DELF=${CMAKE_CURRENT_BINARY_DIR}/print_${modes}_${scalar}.elf -DTOOL=$<TARGET_FILE:flexarm_plan_tool>
-        -DMODES=${modes} -DSCALAR=${scalar} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_samples.cmake)
+        -DARM=paper -DMODES=${modes} -DSCALAR=${scalar} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_samples.cmake)
     add_test(NAME firmware_plan_code_${modes}_${scalar}
       COMMAND ${CMAKE_COMMAND} -DQEMU=${FLEXARM_QEMU_ARM} -DNM=${FLEXARM_ARM_NM} -DSIZE=${FLEXARM_ARM_SIZE}
         -DELF=${CMAKE_CURRENT_BINARY_DIR}/plan_${modes}_${scalar}.elf -DPLAN=${plan}
@@ -46,6 +46,17 @@ foreach(modes 3 10)
     set_tests_properties(firmware_samples_${modes}_${scalar} firmware_plan_code_${modes}_${scalar}
       PROPERTIES TIMEOUT 120 LABELS firmware)
   endforeach()
+endforeach()
+# The plan behind an elastic joint (docs/elastic_joint.md): its motor angle theta_m, which a motor-encoder loop
+# tracks, against the host's.
+foreach(scalar float double)
+  set(plan elastic_plan_3_${scalar})
+  flexarm_firmware(print_elastic_3_${scalar} print_plan.cpp ${plan} --specs=rdimon.specs)
+  add_test(NAME firmware_samples_elastic_3_${scalar}
+    COMMAND ${CMAKE_COMMAND} -DQEMU=${FLEXARM_QEMU_ARM} -DNM=${FLEXARM_ARM_NM}
+      -DELF=${CMAKE_CURRENT_BINARY_DIR}/print_elastic_3_${scalar}.elf -DTOOL=$<TARGET_FILE:flexarm_plan_tool>
+      -DARM=elastic -DMODES=3 -DSCALAR=${scalar} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_samples.cmake)
+  set_tests_properties(firmware_samples_elastic_3_${scalar} PROPERTIES TIMEOUT 120 LABELS firmware)
 endforeach()
 # The held-torque plan: read tick by tick (no time) and checked by integrating its levels on the host; and the plan
 # code alone, for its size in flash and its instructions a sample.

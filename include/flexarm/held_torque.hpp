@@ -178,7 +178,7 @@ class HeldTorque {
     detail::state_under_constant_torque(model, tick_states_.col(tick), tau, tick < ticks() ? s : Scalar(0), out);
   }
 
-  /// theta_c (eq. (4)) and its rate at tick k plus s, without a state vector: what a control period reads.
+  /// theta_c (eq. (4)), theta_m and their rates at tick k plus s, without a state vector: what a control period reads.
   ControlReference<Scalar> control_reference(const ModalModel<Scalar, Modes>& model, long k,
                                              const Scalar& s) const noexcept {
     const long tick = k < 0 ? 0 : (k > ticks() ? ticks() : k);
@@ -187,8 +187,9 @@ class HeldTorque {
     const ArmStateLayout rows{model.modes()};
     const Scalar J = model.total_inertia();
     const Scalar angle = at(rows.angle()), angle_rate = at(rows.angle_rate());
-    ControlReference<Scalar> reference{tau, angle + angle_rate * elapsed + tau * elapsed * elapsed / (2 * J),
-                                       angle_rate + tau * elapsed / J};
+    const Scalar rigid_angle = angle + angle_rate * elapsed + tau * elapsed * elapsed / (2 * J);
+    const Scalar rigid_rate = angle_rate + tau * elapsed / J;
+    ControlReference<Scalar> reference{tau, rigid_angle, rigid_rate, rigid_angle, rigid_rate};
     for (int i = 0; i < rows.modes; ++i) {
       const Scalar omega = model.frequencies()(i);
       const Scalar particular = model.input_gains()(i) * tau / (omega * omega);
@@ -196,6 +197,8 @@ class HeldTorque {
           omega, model.damping()(i), {at(rows.deflection(i)) - particular, at(rows.deflection_rate(i))}, elapsed);
       reference.clamped_angle += model.hub_gains()(i) * (particular + free.deflection);
       reference.clamped_angle_rate += model.hub_gains()(i) * free.rate;
+      reference.motor_angle += model.input_gains()(i) * (particular + free.deflection);
+      reference.motor_angle_rate += model.input_gains()(i) * free.rate;
     }
     return reference;
   }

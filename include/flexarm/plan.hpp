@@ -148,8 +148,9 @@ class Plan {
                                                       static_cast<std::size_t>(width), local_u(piece, t));
   }
 
-  /// tau_d, theta_c,d and theta_c,d' at time t: the three rows eq. (15) needs, tabulated on their own so that a
-  /// control period pays for three polynomials only. Outside [0, T]: the boundary values with zero torque.
+  /// tau_d, theta_c,d, theta_c,d', theta_m,d and theta_m,d' at time t: the rows eq. (15) needs on a hub or a motor
+  /// encoder, tabulated on their own so that a control period pays for five polynomials only. Outside [0, T]: the
+  /// boundary values with zero torque.
   ControlReference<Scalar> control_reference(const Scalar& t) const noexcept {
     if (!held_.empty()) {
       const long tick = t >= 0 ? held_.tick_at(t) : 0;  // NaN: the start, as below
@@ -164,23 +165,24 @@ class Plan {
       piece = piece_at(t);
       u = local_u(piece, t);
     }
-    // Clenshaw's recurrence on the three rows at once: three independent chains, no basis vector.
+    // Clenshaw's recurrence on the five rows at once: independent chains, no basis vector.
+    using Column = Eigen::Matrix<Scalar, 5, 1>;
     const Eigen::Index count = degree_ + 1;
     const auto table = control_coefficients_.middleCols(piece * count, count);
-    Eigen::Matrix<Scalar, 3, 1> next = Eigen::Matrix<Scalar, 3, 1>::Zero(), after = next;
+    Column next = Column::Zero(), after = next;
     for (Eigen::Index k = count - 1; k >= 1; --k) {
-      const Eigen::Matrix<Scalar, 3, 1> current = table.col(k) + 2 * u * next - after;
+      const Column current = table.col(k) + 2 * u * next - after;
       after = next;
       next = current;
     }
-    const Eigen::Matrix<Scalar, 3, 1> values = table.col(0) / 2 + u * next - after;
+    const Column values = table.col(0) / 2 + u * next - after;
     const bool inside = t >= 0 && t <= duration_;
-    return {inside ? values(0) : Scalar(0), values(1), values(2)};
+    return {inside ? values(0) : Scalar(0), values(1), values(2), values(3), values(4)};
   }
 
   /// The reference of tick k of a held-torque plan, with no floating-point time: level k (zero outside 0..N-1) and
-  /// theta_c, theta_c' at t_k. On a plan without ticks (ticks() == 0) every tick is out of range: zero torque, the
-  /// initial state.
+  /// theta_c, theta_c', theta_m, theta_m' at t_k. On a plan without ticks (ticks() == 0) every tick is out of range:
+  /// zero torque, the initial state.
   ControlReference<Scalar> control_reference_at_tick(long k) const noexcept {
     return held_.empty() ? control_reference(Scalar(-1)) : held_.control_reference(model_, k, Scalar(0));
   }
@@ -387,7 +389,7 @@ class Plan {
   std::vector<Scalar> breakpoints_;
   CoefficientTable coefficients_;
   Eigen::Matrix<Scalar, Eigen::Dynamic, 1> torque_coefficients_;
-  Eigen::Matrix<Scalar, 3, Eigen::Dynamic> control_coefficients_;
+  Eigen::Matrix<Scalar, 5, Eigen::Dynamic> control_coefficients_;
   bool parity_split_ = false;
   Eigen::Matrix<Scalar, kOddRows, Eigen::Dynamic> odd_table_;
   Eigen::Matrix<Scalar, kEvenRows, Eigen::Dynamic> even_table_;

@@ -28,9 +28,10 @@ struct PlanKind {
 };
 
 /// The kind of every plan the planners make, rigid or elastic joint, with or without tip gains: y_t rows always
-/// (theta itself when the model has no tip gains, which a table marks with has_tip_angle = false), no theta_m rows
-/// (Plan::evaluate() derives theta_m; the table keeps the hub's theta_c, docs/elastic_joint.md), no friction row.
-inline constexpr PlanKind kStandardPlan{};
+/// (theta itself when the model has no tip gains, which a table marks with has_tip_angle = false), theta_m rows
+/// always (the motor encoder's reference; the hub's theta_c rows again with a rigid joint), no friction row. One
+/// kind for every plan keeps a table's type independent of the joint.
+inline constexpr PlanKind kStandardPlan{/*tip_angle=*/true, /*motor_angle=*/true, /*friction_torque=*/false};
 
 /// The rows of the coefficient table of a plan of `modes` modes of kind `kind`; a row the kind lacks is kAbsent.
 struct PlanLayout {

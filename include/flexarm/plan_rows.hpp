@@ -61,14 +61,16 @@ void combine_linear_rows(const Model& model, const PlanLayout& rows, Table& coef
   combine(rows.motor_angle_rate(), true, model.input_gains());
 }
 
-/// The three rows eq. (15) reads (tau, theta_c, theta_c'), copied together so that a control period reads them
-/// contiguously.
+/// The rows eq. (15) reads (tau, theta_c, theta_c', theta_m, theta_m': ControlReference's order), copied together so
+/// that a control period reads them contiguously.
 template <class Table, class Control>
 void control_rows(const PlanLayout& rows, const Table& coefficients, Control& control) {
-  control.resize(3, coefficients.cols());
+  control.resize(5, coefficients.cols());
   control.row(0) = coefficients.row(rows.torque());
   control.row(1) = coefficients.row(rows.clamped_angle());
   control.row(2) = coefficients.row(rows.clamped_angle_rate());
+  control.row(3) = coefficients.row(rows.motor_angle());
+  control.row(4) = coefficients.row(rows.motor_angle_rate());
 }
 
 /// For a symmetric profile (y - mid odd about T/2) and even operators (undamped), the odd rows have only odd

@@ -38,8 +38,10 @@ static_assert(noexcept(std::declval<const Table<double, 3, 1, 20>&>().torque(0.0
 // A constant table is evaluated at compile time too: it can live in flash as `inline constexpr`.
 // (One piece [0, 2] s, one mode, two terms: tau = 1 + 3 u; k = 0 holds the constant term itself.)
 constexpr Table<float, 1, 1, 2> kTiny = {1, 2, false, false, 4.f, {{0.f, 2.f}}, {{1.f}}, {{1.f}}, {{0.f}},
-                                         {{1.f, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,  //
-                                           3.f, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}}};
+                                         flexarm::embedded::TableFormatVersion<flexarm::embedded::kPlanTableFormat>{},
+                                         {{1.f, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,  //
+                                           3.f, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}}};
+static_assert(Table<float, 1, 1, 2>::kRows == 16, "kTiny's columns: 9 odd rows and 7 even ones for one mode");
 static_assert(kTiny.duration() == 2.f, "duration() is constexpr");
 
 /// Every quantity of a sample, by name, as double: the plan's and the table's in the same order.
@@ -51,7 +53,8 @@ std::vector<std::pair<std::string, double>> quantities_of(const PlanSample& s) {
       {"angle", s.angle},           {"angle_rate", s.angle_rate},
       {"angle_acceleration", s.angle_acceleration},
       {"clamped_angle", s.clamped_angle}, {"clamped_angle_rate", s.clamped_angle_rate},
-      {"tip_angle", s.tip_angle},   {"tip_angle_rate", s.tip_angle_rate}};
+      {"tip_angle", s.tip_angle},   {"tip_angle_rate", s.tip_angle_rate},
+      {"motor_angle", s.motor_angle}, {"motor_angle_rate", s.motor_angle_rate}};
   for (int i = 0; i < 3; ++i) {
     const auto index = static_cast<std::size_t>(i);
     const std::string suffix = "[" + std::to_string(i) + "]";
@@ -65,14 +68,15 @@ std::vector<std::pair<std::string, double>> quantities_of(const PlanSample& s) {
 /// The plan's sample with std::array-like access.
 struct PlanValues {
   double torque, torque_rate, output, output_rate, angle, angle_rate, angle_acceleration, clamped_angle,
-      clamped_angle_rate, tip_angle, tip_angle_rate;
+      clamped_angle_rate, tip_angle, tip_angle_rate, motor_angle, motor_angle_rate;
   std::array<double, 3> deflection, deflection_rate, deflection_acceleration;
 };
 
 template <int Modes>
 PlanValues values_of(const flexarm::PlanSample<double, Modes>& s) {
   PlanValues v{s.torque, s.torque_rate, s.output, s.output_rate, s.angle, s.angle_rate, s.angle_acceleration,
-               s.clamped_angle, s.clamped_angle_rate, s.tip_angle, s.tip_angle_rate, {}, {}, {}};
+               s.clamped_angle, s.clamped_angle_rate, s.tip_angle, s.tip_angle_rate, s.motor_angle,
+               s.motor_angle_rate, {}, {}, {}};
   for (int i = 0; i < 3; ++i) {
     v.deflection[static_cast<std::size_t>(i)] = s.deflection(i);
     v.deflection_rate[static_cast<std::size_t>(i)] = s.deflection_rate(i);
@@ -244,6 +248,8 @@ TEST_CASE("outside [0, T] a table holds the boundary state as the Plan does", "[
     CHECK(table_reference.torque == Approx(reference.torque).epsilon(0).margin(1e-13));
     CHECK(table_reference.clamped_angle == Approx(reference.clamped_angle).epsilon(0).margin(1e-14));
     CHECK(table_reference.clamped_angle_rate == Approx(reference.clamped_angle_rate).epsilon(0).margin(1e-13));
+    CHECK(table_reference.motor_angle == Approx(reference.motor_angle).epsilon(0).margin(1e-14));
+    CHECK(table_reference.motor_angle_rate == Approx(reference.motor_angle_rate).epsilon(0).margin(1e-13));
     CHECK(table.torque(t) == Approx(plan.torque(t)).epsilon(0).margin(1e-13));
   }
 }
@@ -290,7 +296,8 @@ TEST_CASE("an empty table: zero duration, torque and reference, evaluate says em
   CHECK(empty.duration() == 0);
   CHECK(empty.torque(0.0) == 0);
   const auto reference = empty.control_reference(0.0);
-  CHECK((reference.torque == 0 && reference.clamped_angle == 0 && reference.clamped_angle_rate == 0));
+  CHECK((reference.torque == 0 && reference.clamped_angle == 0 && reference.clamped_angle_rate == 0 &&
+         reference.motor_angle == 0 && reference.motor_angle_rate == 0));
   Table<double, 3, 2, 20>::Sample sample;
   sample.angle = sample.deflection[2] = 7;  // overwritten
   for (const double t : {-1.0, 0.0, 1.0, std::numeric_limits<double>::quiet_NaN()}) {

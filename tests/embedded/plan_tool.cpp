@@ -1,8 +1,9 @@
-// The host side of the firmware test: writes the paper's plan as a C++ header for the target, and checks what the
-// target printed against the plan in double.
-//   flexarm_plan_tool header MODES float|double NAME FILE   the paper's arm, n_e = MODES, 90 deg in 2 s
-//   flexarm_plan_tool check MODES float|double LOG           LOG: lines "t tau theta_c theta_c' y_t delta_1"
-//   flexarm_plan_tool check-ticks MODES T LOG                 LOG: a held-torque plan's ticks (embedded/print_ticks.cpp)
+// The host side of the firmware test: writes a plan as a C++ header for the target, and checks what the target
+// printed against the plan in double. ARM is "paper" (the paper's arm, 90 deg in 2 s) or "elastic" (the arm behind
+// an elastic joint of docs/elastic_joint.md, data/elastic_joint_arm.yaml, 90 deg in 1 s).
+//   flexarm_plan_tool header ARM MODES float|double NAME FILE   n_e = MODES
+//   flexarm_plan_tool check ARM MODES float|double LOG           LOG: embedded/print_plan.cpp's sample lines
+//   flexarm_plan_tool check-ticks MODES T LOG   LOG: a held-torque plan's ticks (embedded/print_ticks.cpp)
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -13,6 +14,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,17 +25,34 @@ flexarm::Plan<double> paper_plan(int modes) {
   return flexarm::plan_rest_to_rest(model, flexarm::RestToRest<double>{0, 1.5707963267948966, 2.0});
 }
 
-int write_header(int modes, const std::string& scalar, const std::string& name, const std::string& file) {
-  const std::string text =
-      flexarm::embedded::plan_table_header(paper_plan(modes), name, flexarm::embedded::table_scalar_from_name(scalar));
+/// data/elastic_joint_arm.yaml: EI = 0.6, l = 0.7, rho = 4, no hub or payload, I_R = 1 behind k = 100; 90 deg in 1 s.
+flexarm::Plan<double> elastic_plan(int modes) {
+  flexarm::ArmData<double> data{0.7, 4.0, 0.6, 0.0, 0.0, 0.0};
+  data.rotor_inertia = 1.0;
+  data.joint_stiffness = 100.0;
+  const auto model = flexarm::ModalModel<double>::from_arm(flexarm::ArmParameters<double>(data), modes);
+  return flexarm::plan_rest_to_rest(model, flexarm::RestToRest<double>{0, 1.5707963267948966, 1.0});
+}
+
+flexarm::Plan<double> plan_of(const std::string& arm, int modes) {
+  if (arm == "paper") return paper_plan(modes);
+  if (arm == "elastic") return elastic_plan(modes);
+  throw std::invalid_argument("arm = \"" + arm + "\" is invalid: allowed paper or elastic");
+}
+
+int write_header(const std::string& arm, int modes, const std::string& scalar, const std::string& name,
+                 const std::string& file) {
+  const std::string text = flexarm::embedded::plan_table_header(plan_of(arm, modes), name,
+                                                                flexarm::embedded::table_scalar_from_name(scalar));
   std::ofstream(file) << text;
   return 0;
 }
 
-/// The target's samples against the double plan: torque within `tolerance` of the peak torque, theta_c and y_t
-/// within `tolerance` of the move, and a 1 kHz sampling of [0, T] plus one sample after it.
-int check_log(int modes, const std::string& scalar, const std::string& file) {
-  const auto plan = paper_plan(modes);
+/// The target's samples against the double plan: torque within `tolerance` of the peak torque, theta_c, y_t and
+/// the motor angle theta_m within `tolerance` of the move, theta_m' within `tolerance` of its own peak, and a
+/// sampling of [0, T] at 2000 periods plus one sample after it.
+int check_log(const std::string& arm, int modes, const std::string& scalar, const std::string& file) {
+  const auto plan = plan_of(arm, modes);
   // float: eps 6e-8, each coefficient rounded once and ~degree terms summed (docs/embedded.md, Accuracy);
   // double: the table's own rounding is ~1e-15, the printed %.17g is exact.
   const double tolerance = scalar == "float" ? 1e-5 : 1e-12;
@@ -41,24 +60,33 @@ int check_log(int modes, const std::string& scalar, const std::string& file) {
   std::ifstream log(file);
   std::string line;
   int samples = 0;
-  double worst_torque = 0, worst_angle = 0;
+  double worst_torque = 0, worst_angle = 0, worst_motor_rate = 0, peak_motor_rate = 0;
   auto sample = plan.make_sample();
+  for (int k = 0; k <= 2000; ++k) {
+    plan.evaluate(k * plan.duration() / 2000, sample);
+    peak_motor_rate = std::max(peak_motor_rate, std::abs(sample.motor_angle_rate));
+  }
   while (std::getline(log, line)) {
     std::istringstream fields(line);
     std::string tag;
-    double t = 0, torque = 0, angle = 0, rate = 0, tip = 0, deflection = 0;
-    if (!(fields >> tag >> t >> torque >> angle >> rate >> tip >> deflection) || tag != "sample") continue;
+    double t = 0, torque = 0, angle = 0, rate = 0, tip = 0, deflection = 0, theta = 0, motor = 0, motor_rate = 0;
+    if (!(fields >> tag >> t >> torque >> angle >> rate >> tip >> deflection >> theta >> motor >> motor_rate) ||
+        tag != "sample")
+      continue;
     plan.evaluate(t, sample);
     worst_torque = std::max(worst_torque, std::abs(torque - sample.torque) / peak);
     worst_angle = std::max({worst_angle, std::abs(angle - sample.clamped_angle) / move,
-                            std::abs(tip - sample.tip_angle) / move});
+                            std::abs(tip - sample.tip_angle) / move, std::abs(motor - sample.motor_angle) / move});
+    worst_motor_rate = std::max(worst_motor_rate, std::abs(motor_rate - sample.motor_angle_rate) / peak_motor_rate);
     ++samples;
   }
   const bool complete = samples == 2002;
-  if (complete && worst_torque <= tolerance && worst_angle <= tolerance) return 0;  // a passing check prints nothing
-  std::printf("%d samples; worst torque error %.3g of the peak, worst angle error %.3g of the move (tolerance %g)\n",
-              samples, worst_torque, worst_angle, tolerance);
-  if (!complete) std::printf("expected 2002 samples (0..2 s at 1 kHz, and 2.5 s)\n");
+  if (complete && worst_torque <= tolerance && worst_angle <= tolerance && worst_motor_rate <= tolerance)
+    return 0;  // a passing check prints nothing
+  std::printf("%d samples; worst torque error %.3g of the peak, worst angle error %.3g of the move, worst "
+              "theta_m' error %.3g of its peak (tolerance %g)\n",
+              samples, worst_torque, worst_angle, worst_motor_rate, tolerance);
+  if (!complete) std::printf("expected 2002 samples (2000 periods over [0, T], and 1.25 T)\n");
   return 1;
 }
 
@@ -123,10 +151,11 @@ int check_ticks(int modes, double duration, const std::string& file) {
 int main(int argc, char** argv) {
   try {
     const std::string command = argc > 1 ? argv[1] : "";
-    if (command == "header" && argc == 6) return write_header(std::stoi(argv[2]), argv[3], argv[4], argv[5]);
-    if (command == "check" && argc == 5) return check_log(std::stoi(argv[2]), argv[3], argv[4]);
+    if (command == "header" && argc == 7) return write_header(argv[2], std::stoi(argv[3]), argv[4], argv[5], argv[6]);
+    if (command == "check" && argc == 6) return check_log(argv[2], std::stoi(argv[3]), argv[4], argv[5]);
     if (command == "check-ticks" && argc == 5) return check_ticks(std::stoi(argv[2]), std::stod(argv[3]), argv[4]);
-    std::cerr << "usage: flexarm_plan_tool header MODES float|double NAME FILE | check MODES float|double LOG | "
+    std::cerr << "usage: flexarm_plan_tool header ARM MODES float|double NAME FILE | "
+                 "check ARM MODES float|double LOG | "
                  "check-ticks MODES T LOG\n";
     return 2;
   } catch (const std::exception& error) {

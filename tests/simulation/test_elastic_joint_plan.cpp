@@ -102,3 +102,80 @@ TEST_CASE("a plan behind an elastic joint reports the hub's theta_c and the moto
   // The two differ by the joint's twist (measured 0.32 rad at most on this fast, heavy move): far above rounding.
   CHECK(largest_twist > 0.1);
 }
+
+TEST_CASE("behind an elastic joint the control reference is the motor angle the rotor's encoder reads",
+          "[elastic_joint]") {
+  const double payload = GENERATE(0.0, 2.0);
+  const double duration = 1.0, stiffness = 100.0, rotor_inertia = 1.0;  // matlab_arm's k [N m/rad], I_R [kg m^2]
+  const auto model = ModalModel<double>::from_arm(matlab_arm(payload, stiffness), 3);
+  const auto plan = plan_rest_to_rest(model, RestToRest<double>{0, kFinal, duration});
+  flexarm::embedded::PlanTable<double, 3, 1, 20> table{};
+  flexarm::embedded::fill_plan_table(plan, table);
+  INFO("Mp = " << payload << " kg");
+
+  // The rotor's equation, I_R theta_m'' = tau - k (theta_m - theta_c): each mode's rotor angle obeys
+  // I_R omega_i^2 psi_i,R = k (psi_i,R - phi_i'(0)) (docs/elastic_joint.md), so on the n planned modes
+  // I_R theta_m'' + k (theta_m - theta_c) = I_R (1/J + sum psi_i,R^2) tau = c tau exactly; c = 1 with every mode
+  // (the rotor's entry of the inverse mass matrix is 1 / I_R), 1 - c the higher modes' share of the rotor.
+  double c = 1 / model.total_inertia();
+  for (int i = 0; i < 3; ++i) c += model.input_gains()(i) * model.input_gains()(i);
+  c *= rotor_inertia;
+  CHECK(std::abs(1 - c) < 1e-2);  // measured 3e-4 (no payload) and 2e-4 (2 kg)
+  // theta_m'' from the reference's own rate by a central difference (h = 1e-4 s: truncation h^2/6 theta_m'''' of
+  // ~1e-5 N m against a 184 to 1255 N m peak, rounding 1e-16 |theta_m'| / h below that).
+  const double h = 1e-4;
+  double worst_rotor = 0, largest_twist = 0;
+  for (int k = 1; k < 100; ++k) {
+    const double t = k * duration / 100;
+    const ControlReference<double> reference = plan.control_reference(t);
+    const double acceleration =
+        (plan.control_reference(t + h).motor_angle_rate - plan.control_reference(t - h).motor_angle_rate) / (2 * h);
+    const double spring = stiffness * (reference.motor_angle - reference.clamped_angle);
+    worst_rotor = std::max(worst_rotor, std::abs(rotor_inertia * acceleration + spring - c * reference.torque));
+    largest_twist = std::max(largest_twist, std::abs(reference.motor_angle - reference.clamped_angle));
+  }
+  CHECK(worst_rotor < 1e-6 * plan.peak_torque());
+  CHECK(largest_twist > 0.05);  // theta_m and theta_c are apart (0.079 and 0.32 rad at most): the check has teeth
+
+  // The plant itself, integrated by CVODE from rest under the plan's torque (the same three modes, so that the plan
+  // is exact for it): its theta_m and theta_m' are the reference's, the Plan's and the table's, to the integration's
+  // accuracy (rtol 1e-12: ~1e-9 rad over the move).
+  SimulationOptions options;
+  options.relative_tolerance = 1e-12;
+  options.absolute_tolerance = 1e-14;
+  options.breakpoints = {duration};
+  const auto times = uniform_times(0, duration + 0.5, 150);
+  const auto open_loop = simulate(model, feedforward_law(plan), {}, times, options);
+  // The PD law of eq. (15) on the motor encoder, on the same plant: with the reference theta_m,d it sees no error and
+  // adds nothing; a hub reference theta_c,d would add k_p times the twist (up to 16 N m here).
+  const auto closed_loop = simulate(model, pd_feedforward_law(plan, model, 50.0, 5.0), {}, times, options);
+  double worst_angle = 0, worst_rate = 0, worst_loop = 0, peak_rate = 0;
+  for (std::size_t j = 0; j < times.size(); ++j) {
+    const auto& sample = open_loop.samples[j];
+    const ControlReference<double> reference = plan.control_reference(sample.time);
+    const ControlReference<double> from_table = table.control_reference(sample.time);
+    worst_angle = std::max({worst_angle, std::abs(sample.motor_angle - reference.motor_angle),
+                            std::abs(sample.motor_angle - from_table.motor_angle)});
+    worst_rate = std::max({worst_rate, std::abs(sample.motor_angle_rate - reference.motor_angle_rate),
+                           std::abs(sample.motor_angle_rate - from_table.motor_angle_rate)});
+    peak_rate = std::max(peak_rate, std::abs(sample.motor_angle_rate));
+    worst_loop = std::max(worst_loop, std::abs(closed_loop.samples[j].motor_angle - reference.motor_angle));
+  }
+  CHECK(worst_angle < 1e-7 * kFinal);
+  CHECK(worst_rate < 1e-7 * peak_rate);
+  CHECK(worst_loop < 1e-7 * kFinal);
+}
+
+TEST_CASE("with a rigid joint the motor reference is the hub's, bit for bit", "[elastic_joint]") {
+  const auto model = ModalModel<double>::from_arm(matlab_arm(0.0, std::numeric_limits<double>::infinity()), 3);
+  const auto plan = plan_rest_to_rest(model, RestToRest<double>{0, kFinal, 1.0});
+  flexarm::embedded::PlanTable<double, 3, 1, 20> table{};
+  flexarm::embedded::fill_plan_table(plan, table);
+  for (int k = -1; k <= 21; ++k) {
+    const double t = k / 20.0;
+    for (const ControlReference<double>& reference : {plan.control_reference(t), table.control_reference(t)}) {
+      CHECK(reference.motor_angle == reference.clamped_angle);
+      CHECK(reference.motor_angle_rate == reference.clamped_angle_rate);
+    }
+  }
+}

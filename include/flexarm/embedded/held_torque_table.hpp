@@ -49,7 +49,7 @@ struct HeldTorqueTable {
   Scalar end_time{0};          ///< T = N h [s]
   Scalar peak_torque{0};       ///< max |level| [N m]
   Scalar inverse_inertia{0};   ///< 1 / J, eq. (2)
-  std::array<Scalar, kModes> input_gains{};   ///< phi_i'(0), eq. (3)
+  std::array<Scalar, kModes> input_gains{};   ///< phi_i'(0), eq. (3); psi_i,R with an elastic joint (theta_m's weights)
   std::array<Scalar, kModes> static_gains{};  ///< phi_i'(0) / omega_i^2
   std::array<Scalar, kModes> stiffness{};     ///< omega_i^2
   std::array<Scalar, kModes> friction{};      ///< 2 zeta_i omega_i
@@ -81,14 +81,16 @@ struct HeldTorqueTable {
     return k >= 0 && k < ticks ? levels[static_cast<std::size_t>(k)] : Scalar(0);
   }
 
-  /// tau_k, theta_c,d and theta_c,d' at tick k (clamped to 0..N): the three numbers eq. (15) reads, from the
-  /// stored state alone.
+  /// tau_k, theta_c,d, theta_c,d', theta_m,d and theta_m,d' at tick k (clamped to 0..N): what eq. (15) reads on a
+  /// hub or a motor encoder, from the stored state alone (theta_m with the input gains, the rotor's psi_i,R).
   ControlReference<Scalar> control_reference_at_tick(int k) const noexcept {
     const Scalar* state = tick_state(k);
-    ControlReference<Scalar> reference{level(k), state[kAngle], state[kAngleRate]};
+    ControlReference<Scalar> reference{level(k), state[kAngle], state[kAngleRate], state[kAngle], state[kAngleRate]};
     for (std::size_t i = 0; i < kModes; ++i) {
       reference.clamped_angle += hub_gains[i] * state[kDeflection + i];
       reference.clamped_angle_rate += hub_gains[i] * state[kDeflectionRate + i];
+      reference.motor_angle += input_gains[i] * state[kDeflection + i];
+      reference.motor_angle_rate += input_gains[i] * state[kDeflectionRate + i];
     }
     return reference;
   }
@@ -108,14 +110,15 @@ struct HeldTorqueTable {
     return level(tick_at(t));
   }
 
-  /// tau_d, theta_c,d and theta_c,d' at time t; outside [0, T] (and for a non-finite t, the start) the boundary
-  /// values with zero torque.
+  /// tau_d, theta_c,d, theta_c,d', theta_m,d and theta_m,d' at time t; outside [0, T] (and for a non-finite t, the
+  /// start) the boundary values with zero torque.
   ControlReference<Scalar> control_reference(Scalar t) const noexcept {
     const bool inside = t >= Scalar(0) && t <= end_time;
     const int k = inside ? tick_at(t) : (t > end_time ? ticks : 0);
     Sample sample;
     fill<false>(k, inside && k < ticks ? t - Scalar(k) * period : Scalar(0), inside ? level(k) : Scalar(0), sample);
-    return {sample.torque, sample.clamped_angle, sample.clamped_angle_rate};
+    return {sample.torque, sample.clamped_angle, sample.clamped_angle_rate, sample.motor_angle,
+            sample.motor_angle_rate};
   }
 
   /// Every quantity at time t into `out`; the same status and boundary behaviour as PlanTable::evaluate.
@@ -153,7 +156,7 @@ struct HeldTorqueTable {
   }
 
   /// The state s after tick k's start under the torque tau, and everything that follows from it (`Full`), or only
-  /// the torque, theta, delta and theta_c with their rates (what control_reference() returns).
+  /// the torque, theta, delta, theta_c and theta_m with their rates (what control_reference() returns).
   template <bool Full = true>
   void fill(int k, Scalar s, Scalar tau, Sample& out) const noexcept {
     const Scalar* at = tick_state(k);
@@ -165,8 +168,8 @@ struct HeldTorqueTable {
     out.angle_acceleration = tau * inverse_inertia;  // eq. (2)
     out.angle = at[kAngle] + s * (at[kAngleRate] + Scalar(0.5) * s * out.angle_acceleration);
     out.angle_rate = at[kAngleRate] + s * out.angle_acceleration;
-    out.clamped_angle = out.tip_angle = out.angle;
-    out.clamped_angle_rate = out.tip_angle_rate = out.angle_rate;
+    out.clamped_angle = out.tip_angle = out.motor_angle = out.angle;
+    out.clamped_angle_rate = out.tip_angle_rate = out.motor_angle_rate = out.angle_rate;
     out.output = output_weights[kAngle] * out.angle + output_weights[kAngleRate] * out.angle_rate;
     out.output_rate = output_weights[kAngle] * out.angle_rate + output_weights[kAngleRate] * out.angle_acceleration;
     for (std::size_t i = 0; i < kModes; ++i) {
@@ -190,6 +193,8 @@ struct HeldTorqueTable {
       out.deflection_rate[i] = deflection_rate;
       out.clamped_angle += hub_gains[i] * deflection;
       out.clamped_angle_rate += hub_gains[i] * deflection_rate;
+      out.motor_angle += input_gains[i] * deflection;
+      out.motor_angle_rate += input_gains[i] * deflection_rate;
       if constexpr (!Full) continue;
       const Scalar acceleration = input_gains[i] * tau - friction[i] * deflection_rate - stiffness[i] * deflection;
       out.deflection_acceleration[i] = acceleration;

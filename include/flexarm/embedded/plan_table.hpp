@@ -4,9 +4,10 @@
 /// control_reference(t), evaluate(t, sample)) without Eigen, Boost, heap, exceptions or RTTI.
 ///
 /// Planning stays on the host, in double (flexarm/table_export/from_plan.hpp fills a table from a Plan, or writes one
-/// as a C++ header for flash); the table is rounded once to Scalar. The clamped angle (eq. (4)) and the tip angle
-/// (eq. (5)) are linear in theta and delta, so the table holds their coefficients precombined, and a control period
-/// evaluates three polynomials for eq. (15). Float code stays in float: every constant is written as Scalar(...).
+/// as a C++ header for flash); the table is rounded once to Scalar. The clamped angle (eq. (4)), the tip angle
+/// (eq. (5)) and the motor angle behind an elastic joint are linear in theta and delta, so the table holds their
+/// coefficients precombined, and a control period evaluates five polynomials for eq. (15), on a hub encoder or a
+/// motor encoder. Float code stays in float: every constant is written as Scalar(...).
 ///
 /// Depends only on freestanding headers: builds with -ffreestanding -fno-exceptions -fno-rtti.
 #pragma once
@@ -16,6 +17,7 @@
 #include <limits>
 
 #include "flexarm/control_reference.hpp"
+#include "flexarm/embedded/table_format.hpp"
 #include "flexarm/plan_layout.hpp"
 #include "flexarm/status.hpp"
 
@@ -41,6 +43,8 @@ struct TableSample {
   Scalar clamped_angle_rate{0};  ///< theta_c'
   Scalar tip_angle{0};           ///< y_t, eq. (5) (NaN when the model has no tip gains)
   Scalar tip_angle_rate{0};      ///< y_t'
+  Scalar motor_angle{0};         ///< theta_m, the rotor behind an elastic joint (theta_c with a rigid joint)
+  Scalar motor_angle_rate{0};    ///< theta_m'
   Modal deflection{};               ///< delta
   Modal deflection_rate{};          ///< delta'
   Modal deflection_acceleration{};  ///< delta''
@@ -51,8 +55,9 @@ struct TableSample {
 /// member has a default, so a default-constructed table is empty(): its evaluators give zero (EvalStatus::empty_table).
 ///
 /// Rows (quantities) as flexarm::PlanLayout (plan_layout.hpp) gives them for the standard plan: grouped by their
-/// parity about T/2 on symmetric plans, first the odd ones (tau, theta_c, y, theta, theta'', y_t, delta_i,
-/// delta_i''), then the even ones (theta_c', tau', y', theta', y_t', delta_i'), as a flexarm::Plan holds them.
+/// parity about T/2 on symmetric plans, first the odd ones (tau, theta_c, y, theta, theta'', y_t, theta_m, delta_i,
+/// delta_i''), then the even ones (theta_c', tau', y', theta', y_t', theta_m', delta_i'), as a flexarm::Plan holds
+/// them. That layout is table format kPlanTableFormat (table_format.hpp), the member `format`.
 /// Piece p's coefficient k of row r is coefficients[(p * Coefficients + k) * kRows + r], of T_k(u) in the
 /// local u = (t - t_p) scales[p] - 1, scales[p] = 2 / (t_(p+1) - t_p); k = 0 holds the constant term itself (Boost's
 /// c_0 / 2, halved when the table is filled).
@@ -76,6 +81,7 @@ struct PlanTable {
   static constexpr std::size_t kAngle = static_cast<std::size_t>(kLayout.angle());
   static constexpr std::size_t kAngleAcceleration = static_cast<std::size_t>(kLayout.angle_acceleration());
   static constexpr std::size_t kTipAngle = static_cast<std::size_t>(kLayout.tip_angle());
+  static constexpr std::size_t kMotorAngle = static_cast<std::size_t>(kLayout.motor_angle());
   static constexpr std::size_t kDeflection = static_cast<std::size_t>(kLayout.deflection(0));
   static constexpr std::size_t kDeflectionAcceleration = static_cast<std::size_t>(kLayout.deflection_acceleration(0));
   static constexpr std::size_t kClampedAngleRate = static_cast<std::size_t>(kLayout.clamped_angle_rate());
@@ -83,6 +89,7 @@ struct PlanTable {
   static constexpr std::size_t kOutputRate = static_cast<std::size_t>(kLayout.output_rate());
   static constexpr std::size_t kAngleRate = static_cast<std::size_t>(kLayout.angle_rate());
   static constexpr std::size_t kTipAngleRate = static_cast<std::size_t>(kLayout.tip_angle_rate());
+  static constexpr std::size_t kMotorAngleRate = static_cast<std::size_t>(kLayout.motor_angle_rate());
   static constexpr std::size_t kDeflectionRate = static_cast<std::size_t>(kLayout.deflection_rate(0));
 
   int pieces = 0;              ///< pieces in use, 1..Pieces; 0: no plan (empty())
@@ -94,6 +101,7 @@ struct PlanTable {
   std::array<Scalar, kMaxPieces> scales{};           ///< 2 / (t_(p+1) - t_p) [1/s]
   std::array<Scalar, kModes> stiffness{};            ///< omega_i^2, for the free motion outside [0, T]
   std::array<Scalar, kModes> friction{};             ///< 2 zeta_i omega_i
+  TableFormat format{};  ///< the row layout of `coefficients`; an exported header of another one does not compile
   std::array<Scalar, kMaxPieces * kMaxCoefficients * kRows> coefficients{};
 
   /// True when the table holds no plan (default-constructed, or pieces < 1): duration() is 0, torque(t) and
@@ -121,8 +129,8 @@ struct PlanTable {
     return value;
   }
 
-  /// tau_d, theta_c,d and theta_c,d' at time t. Outside [0, T] (and for a non-finite t, the start): the boundary
-  /// values with zero torque. Zero on an empty table.
+  /// tau_d, theta_c,d, theta_c,d', theta_m,d and theta_m,d' at time t. Outside [0, T] (and for a non-finite t, the
+  /// start): the boundary values with zero torque. Zero on an empty table.
   ControlReference<Scalar> control_reference(Scalar t) const noexcept {
     if (empty()) return {};
     std::size_t piece = 0;
@@ -136,11 +144,16 @@ struct PlanTable {
     }
     const Scalar* table = piece_table(piece);
     Scalar torque_value = table[kTorque], angle = table[kClampedAngle], rate = table[kClampedAngleRate];
+    Scalar motor = table[kMotorAngle], motor_rate = table[kMotorAngleRate];
     const auto odd = [&](std::size_t k, Scalar term) {
       torque_value += table[k * kRows + kTorque] * term;
       angle += table[k * kRows + kClampedAngle] * term;
+      motor += table[k * kRows + kMotorAngle] * term;
     };
-    const auto even = [&rate, table](std::size_t k, Scalar term) { rate += table[k * kRows + kClampedAngleRate] * term; };
+    const auto even = [&](std::size_t k, Scalar term) {
+      rate += table[k * kRows + kClampedAngleRate] * term;
+      motor_rate += table[k * kRows + kMotorAngleRate] * term;
+    };
     if (parity_split) {
       for_each_term(u, odd, even);
     } else {
@@ -150,7 +163,7 @@ struct PlanTable {
       };
       for_each_term(u, all, all);
     }
-    return {inside ? torque_value : Scalar(0), angle, rate};
+    return {inside ? torque_value : Scalar(0), angle, rate, motor, motor_rate};
   }
 
   /// Every quantity at time t into `out`; the same status and boundary behaviour as flexarm::Plan::evaluate. On an
@@ -209,6 +222,8 @@ struct PlanTable {
     out.angle_acceleration = values[kAngleAcceleration];
     out.clamped_angle = values[kClampedAngle];
     out.clamped_angle_rate = values[kClampedAngleRate];
+    out.motor_angle = values[kMotorAngle];
+    out.motor_angle_rate = values[kMotorAngleRate];
     for (std::size_t i = 0; i < kModes; ++i) {
       out.deflection[i] = values[kDeflection + i];
       out.deflection_rate[i] = values[kDeflectionRate + i];

@@ -128,6 +128,7 @@ void fill_plan_table(const Plan<double, PlanModes>& plan, PlanTable<Scalar, Mode
   const detail::TableShape shape = detail::table_shape(plan);
   detail::check_capacity(shape, Modes, Pieces, Coefficients);
   detail::check_range<Scalar>(plan, shape);
+  table.format = TableFormat{};
   table.pieces = shape.pieces;
   table.coefficient_count = shape.coefficients;
   table.parity_split = shape.parity_split;

@@ -156,9 +156,10 @@ std::string held_torque_table_header(const Plan<double, PlanModes>& plan, const 
 }  // namespace detail
 
 /// The text of a C++17 header defining `plan` as `inline constexpr flexarm::embedded::PlanTable<S, n_e, pieces,
-/// degree + 1> NAME` at global scope (S float or double, coefficients rounded once from double). It includes only
-/// <flexarm/embedded/plan_table.hpp>. A held-torque plan is written as a HeldTorqueTable (held_torque_table.hpp):
-/// its levels and tick states, a level and a state (ArmStateLayout) a tick.
+/// degree + 1> NAME` at global scope (S float or double, coefficients rounded once from double), the table format
+/// (table_format.hpp) before the coefficients. It includes only <flexarm/embedded/plan_table.hpp>. A held-torque plan
+/// is written as a HeldTorqueTable (held_torque_table.hpp): its levels and tick states, a level and a state
+/// (ArmStateLayout) a tick.
 /// @throws InvalidInput when `name` is not a valid identifier (validate_identifier); NumericalLimit when the
 ///         coefficients overflow the scalar type.
 template <int PlanModes>
@@ -207,8 +208,11 @@ std::string plan_table_header(const Plan<double, PlanModes>& plan, const std::st
   text += "    " + detail::array_literal(stiffness, scalar) + ",  // stiffness [1/s^2]\n";
   text += "    " + detail::array_literal(friction, scalar) + ",  // friction [1/s]\n";
   const int terms = shape.coefficients;
-  text += "    // coefficients: of T_k(u) on each piece, every row (tau, theta_c, y, theta, theta'', y_t, delta_i,\n"
-          "    // delta_i'', then theta_c', tau', y', theta', y_t', delta_i'); k = 0 is the constant term\n    ";
+  text += "    flexarm::embedded::TableFormatVersion<" + std::to_string(kPlanTableFormat) +
+          ">{},  // format: the row layout of the coefficients below\n";
+  text += "    // coefficients: of T_k(u) on each piece, every row (tau, theta_c, y, theta, theta'', y_t, theta_m,\n"
+          "    // delta_i, delta_i'', then theta_c', tau', y', theta', y_t', theta_m', delta_i'); k = 0 is the\n"
+          "    // constant term\n    ";
   text += detail::array_literal(coefficients, scalar, shape.rows(), [terms](std::size_t term) {
     return "piece " + std::to_string(term / static_cast<std::size_t>(terms)) + ", T_" +
            std::to_string(term % static_cast<std::size_t>(terms));
