@@ -41,8 +41,11 @@ void bind_two_link_simulation(py::module_& module);  // part of the simulation (
 /// plan.torque(t) and plan.sample(t) (plan.cpp), also for the objects that carry a plan (the optimal results).
 py::object plan_torque(const Plan<double>& plan, const py::object& t);
 py::dict plan_sample(const Plan<double>& plan, const py::object& t);
+/// tau, theta_c, theta_c_dot, theta_m, theta_m_dot of Plan::control_reference() at t (a float or an array).
+py::dict plan_control_reference(const Plan<double>& plan, const py::object& t);
 extern const char* const kTorqueDoc;
 extern const char* const kSampleDoc;
+extern const char* const kControlReferenceDoc;
 
 /// A copy of the vector as a new 1-D array.
 py::array_t<double> to_array(const Eigen::VectorXd& vector);

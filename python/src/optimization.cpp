@@ -102,7 +102,11 @@ void add_plan_view(Class& result_class, const Plan<double>& (*plan_of)(const Res
           py::arg("t"), kTorqueDoc)
       .def(
           "sample", [plan_of](const Result& result, const py::object& t) { return plan_sample(plan_of(result), t); },
-          py::arg("t"), kSampleDoc);
+          py::arg("t"), kSampleDoc)
+      .def(
+          "control_reference",
+          [plan_of](const Result& result, const py::object& t) { return plan_control_reference(plan_of(result), t); },
+          py::arg("t"), kControlReferenceDoc);
 }
 
 const Plan<double>& peak_plan(const MinimumPeakResult& result) { return result.plan; }

@@ -69,7 +69,8 @@ py::dict plan_sample(const Plan<double>& plan, const py::object& t) {
   std::vector<py::ssize_t> mode_shape = shape;
   mode_shape.push_back(n);
   const char* scalar_keys[] = {"t",       "tau",         "tau_dot", "y",          "y_dot",   "theta",
-                               "theta_dot", "theta_ddot", "theta_c", "theta_c_dot", "y_tip", "y_tip_dot"};
+                               "theta_dot", "theta_ddot", "theta_c", "theta_c_dot", "y_tip", "y_tip_dot",
+                               "theta_m", "theta_m_dot"};
   const char* mode_keys[] = {"delta", "delta_dot", "delta_ddot"};
   constexpr std::size_t kScalarKeys = sizeof scalar_keys / sizeof *scalar_keys;
   std::vector<py::array_t<double>> columns;
@@ -98,7 +99,9 @@ py::dict plan_sample(const Plan<double>& plan, const py::object& t) {
                                sample.clamped_angle,
                                sample.clamped_angle_rate,
                                sample.tip_angle,
-                               sample.tip_angle_rate};
+                               sample.tip_angle_rate,
+                               sample.motor_angle,
+                               sample.motor_angle_rate};
       for (std::size_t k = 0; k < kScalarKeys; ++k) column[k][j] = values[k];
       const auto row = static_cast<std::size_t>(n) * j;
       for (int i = 0; i < n; ++i) {
@@ -119,6 +122,38 @@ py::dict plan_sample(const Plan<double>& plan, const py::object& t) {
   return result;
 }
 
+py::dict plan_control_reference(const Plan<double>& plan, const py::object& t) {
+  const bool scalar = !is_array_like(t);
+  const DoubleArray times = times_of(t);
+  const std::vector<py::ssize_t> shape(times.shape(), times.shape() + times.ndim());
+  const char* keys[] = {"tau", "theta_c", "theta_c_dot", "theta_m", "theta_m_dot"};
+  std::vector<py::array_t<double>> columns;
+  std::vector<double*> column;
+  for (std::size_t k = 0; k < 5; ++k) {
+    columns.emplace_back(shape);
+    column.push_back(columns.back().mutable_data());
+  }
+  const double* in = times.data();
+  const auto count = static_cast<std::size_t>(times.size());
+  {
+    py::gil_scoped_release release;
+    for (std::size_t j = 0; j < count; ++j) {
+      const ControlReference<double> reference = plan.control_reference(in[j]);
+      const double values[] = {reference.torque, reference.clamped_angle, reference.clamped_angle_rate,
+                               reference.motor_angle, reference.motor_angle_rate};
+      for (std::size_t k = 0; k < 5; ++k) column[k][j] = values[k];
+    }
+  }
+  py::dict result;
+  for (std::size_t k = 0; k < 5; ++k) {
+    if (scalar)
+      result[keys[k]] = py::float_(column[k][0]);
+    else
+      result[keys[k]] = columns[k];
+  }
+  return result;
+}
+
 const char* const kTorqueDoc =
     "torque(t) -> float or numpy.ndarray\n\n"
     "tau_d(t) [N m], zero outside [0, T] and for a non-finite t (a held-torque plan: level k on [k h, (k + 1) h),\n"
@@ -128,10 +163,18 @@ const char* const kTorqueDoc =
 const char* const kSampleDoc =
     "sample(t) -> dict\n\n"
     "Every quantity of the plan at time(s) t [s], keyed as the CSV columns of `flexarm plan`: t, tau, y, theta,\n"
-    "theta_dot, theta_c, theta_c_dot, y_tip, delta, delta_dot, and also tau_dot, y_dot, theta_ddot, y_tip_dot,\n"
-    "delta_ddot. For a float t the scalar quantities are floats; for an array t they are arrays of t's shape.\n"
+    "theta_dot, theta_c, theta_c_dot, y_tip, delta, delta_dot, theta_m, theta_m_dot (the motor angle behind an\n"
+    "elastic joint, theta_c with a rigid one), and also tau_dot, y_dot, theta_ddot, y_tip_dot, delta_ddot.\n"
+    "For a float t the scalar quantities are floats; for an array t they are arrays of t's shape.\n"
     "delta, delta_dot and delta_ddot have one more axis, of length `modes` (shape t.shape + (modes,)).\n"
     "Outside [0, T] the plan holds its boundary state with zero torque; y_tip is NaN without tip gains.";
+
+const char* const kControlReferenceDoc =
+    "control_reference(t) -> dict\n\n"
+    "What the joint PD law with feedforward (eq. (15)) reads at time(s) t [s], as Plan::control_reference() gives it:\n"
+    "tau (zero outside [0, T]), theta_c, theta_c_dot (the hub, for a loop on a hub encoder) and theta_m,\n"
+    "theta_m_dot (the motor behind an elastic joint, for a loop on a motor encoder; theta_c with a rigid joint).\n"
+    "Floats for a float t, arrays of t's shape for an array.";
 
 RestToRest<double> rest_to_rest(double initial_angle, double final_angle, double duration) {
   RestToRest<double> move;
@@ -201,6 +244,7 @@ void bind_plan(py::module_& module) {
           "then T itself (the end state's row).")
       .def("torque", &plan_torque, py::arg("t"), kTorqueDoc)
       .def("sample", &plan_sample, py::arg("t"), kSampleDoc)
+      .def("control_reference", &plan_control_reference, py::arg("t"), kControlReferenceDoc)
       .def("__repr__", [](const Plan<double>& plan) {
         return "<flexarm.Plan T = " + detail::format_value(plan.duration()) + " s, degree " +
                std::to_string(plan.degree()) + ", " + std::to_string(plan.pieces()) + " piece(s), peak torque " +

@@ -19,7 +19,8 @@ simulation::Method method_of(const std::string& name) {
 
 py::dict result_of(const simulation::SimulationResult& result, int modes) {
   const auto count = static_cast<py::ssize_t>(result.samples.size());
-  const char* keys[] = {"t", "tau", "theta", "theta_dot", "theta_c", "theta_c_dot", "y_tip", "y_tip_dot"};
+  const char* keys[] = {"t",     "tau",       "theta",   "theta_dot",  "theta_c", "theta_c_dot",
+                        "y_tip", "y_tip_dot", "theta_m", "theta_m_dot"};
   py::dict out;
   std::vector<py::array_t<double>> columns;
   for (const char* key : keys) {
@@ -34,7 +35,8 @@ py::dict result_of(const simulation::SimulationResult& result, int modes) {
   for (py::ssize_t j = 0; j < count; ++j) {
     const simulation::SimulationSample& sample = result.samples[static_cast<std::size_t>(j)];
     const double values[] = {sample.time,          sample.torque,     sample.angle,        sample.angle_rate,
-                             sample.clamped_angle, sample.clamped_angle_rate, sample.tip_angle, sample.tip_angle_rate};
+                             sample.clamped_angle, sample.clamped_angle_rate, sample.tip_angle, sample.tip_angle_rate,
+                             sample.motor_angle,   sample.motor_angle_rate};
     for (std::size_t k = 0; k < columns.size(); ++k) columns[k].mutable_at(j) = values[k];
     saturated.mutable_at(j) = sample.torque_saturated;
     for (int i = 0; i < modes; ++i) {

@@ -45,6 +45,26 @@ def test_elastic_joint_equals_the_tool():
                     "0", "--payload-mass", "0", "--rotor-inertia", "1", "--joint-stiffness", "100", "--time", "1",
                     "--rate", str(RATE))
     assert_same_as_cli(plan, table)
+    sample = plan.sample(times(plan.duration))
+    for column in ("theta_m", "theta_m_dot"):  # the tool prints the motor angle behind an elastic joint
+        assert_same(sample[column], table[column], column)
+    # The control reference's own rows (Plan::control_reference) against the full sample: two Clenshaw sums of the
+    # same coefficients, a few 1e-16 apart (1e-12 bounds it); the motor leads the hub (the spring's twist).
+    reference = plan.control_reference(sample["t"])
+    for key in ("tau", "theta_c", "theta_c_dot", "theta_m", "theta_m_dot"):
+        np.testing.assert_allclose(reference[key], sample[key], rtol=0, atol=1e-12, err_msg=key)
+    assert np.max(np.abs(reference["theta_m"] - reference["theta_c"])) > 0.05
+    scalar = plan.control_reference(0.5)
+    assert isinstance(scalar["theta_m"], float) and scalar["theta_m"] == reference["theta_m"][RATE // 2]
+
+
+def test_rigid_joint_motor_angle_is_the_hub_angle(plan):
+    # With a rigid joint theta_m is theta_c: the same row combination (input gains = hub gains), bit for bit.
+    sample = plan.sample(times(plan.duration))
+    np.testing.assert_array_equal(sample["theta_m"], sample["theta_c"])
+    np.testing.assert_array_equal(sample["theta_m_dot"], sample["theta_c_dot"])
+    reference = plan.control_reference(sample["t"])
+    np.testing.assert_array_equal(reference["theta_m"], reference["theta_c"])
 
 
 @pytest.mark.parametrize("modes,robust,duration", [(3, 1, 2.0), (3, 2, 2.5), (5, 1, 1.5), (1, 3, 1.0)])
