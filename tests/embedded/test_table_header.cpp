@@ -12,6 +12,8 @@
 #include "paper_plan_10_float.hpp"
 #include "paper_plan_3_double.hpp"
 #include "paper_plan_3_float.hpp"
+#include "elastic_plan_3_double.hpp"
+#include "elastic_plan_3_float.hpp"
 
 namespace {
 
@@ -23,6 +25,8 @@ flexarm::Plan<double> paper_plan(int modes) {
 /// Every member equal, the scalars exactly (the written decimals must read back as the rounded values).
 template <class Table>
 void require_same(const Table& compiled, const Table& filled) {
+  CHECK(compiled.format.version == flexarm::embedded::kPlanTableFormat);
+  CHECK(compiled.format.version == filled.format.version);
   CHECK(compiled.pieces == filled.pieces);
   CHECK(compiled.coefficient_count == filled.coefficient_count);
   CHECK(compiled.parity_split == filled.parity_split);
@@ -38,11 +42,25 @@ void require_same(const Table& compiled, const Table& filled) {
   CHECK(differing == 0);
 }
 
+/// data/elastic_joint_arm.yaml (docs/elastic_joint.md), 90 deg in 1 s: the plan tests/embedded writes.
+flexarm::Plan<double> elastic_plan() {
+  flexarm::ArmData<double> data{0.7, 4.0, 0.6, 0.0, 0.0, 0.0};
+  data.rotor_inertia = 1.0;
+  data.joint_stiffness = 100.0;
+  const auto model = flexarm::ModalModel<double>::from_arm(flexarm::ArmParameters<double>(data), 3);
+  return flexarm::plan_rest_to_rest(model, flexarm::RestToRest<double>{0, 1.5707963267948966, 1.0});
+}
+
+template <class Table>
+void check_round_trip(const Table& compiled, const flexarm::Plan<double>& plan) {
+  Table filled{};
+  flexarm::embedded::fill_plan_table(plan, filled);
+  require_same(compiled, filled);
+}
+
 template <class Table>
 void check_round_trip(const Table& compiled, int modes) {
-  Table filled{};
-  flexarm::embedded::fill_plan_table(paper_plan(modes), filled);
-  require_same(compiled, filled);
+  check_round_trip(compiled, paper_plan(modes));
 }
 
 }  // namespace
@@ -55,6 +73,16 @@ TEST_CASE("a written header compiles to the table fill_plan_table gives", "[tabl
   check_round_trip(paper_plan_10_float, 10);
   check_round_trip(paper_plan_10_double, 10);
   CHECK(paper_plan_3_float.parity_split);
+  // Behind an elastic joint the header carries the motor angle's rows: its theta_m is the plan's.
+  check_round_trip(elastic_plan_3_float, elastic_plan());
+  check_round_trip(elastic_plan_3_double, elastic_plan());
+  const auto plan = elastic_plan();
+  for (int k = 0; k <= 10; ++k) {
+    const double t = k / 10.0;
+    // The double table rounds nothing; its own Clenshaw-free sums against the Plan's: a few 1e-16 (1e-12 bounds it).
+    CHECK(elastic_plan_3_double.control_reference(t).motor_angle ==
+          Approx(plan.control_reference(t).motor_angle).epsilon(0).margin(1e-12));
+  }
 }
 
 TEST_CASE("the written header is the one the tool wrote", "[table_header]") {
