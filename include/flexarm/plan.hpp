@@ -54,6 +54,10 @@ class Plan {
   static constexpr int kMaxQuantities = kMaxLayout.rows(), kMaxOddRows = kMaxLayout.odd_rows();
   static constexpr int kMaxEvenRows = kMaxLayout.even_rows();
   using CoefficientTable = Eigen::Matrix<Scalar, kQuantities, Eigen::Dynamic>;
+  /// The rows the Lobatto transform runs on (detail::transform_layout): all but theta_m's.
+  static constexpr int kTransformRows =
+      Modes == Eigen::Dynamic ? Eigen::Dynamic : detail::transform_layout(Modes).rows();
+  using TransformTable = Eigen::Matrix<Scalar, kTransformRows, Eigen::Dynamic>;
 
   /// The plan of any design-output profile from `initial` to `final_state`; every planner builds its plan here.
   /// The profile must be smooth enough for the inversion: C^(2 m n_e + 2) across its breakpoints.
@@ -280,9 +284,9 @@ class Plan {
     breakpoints_.clear();
     for (const Scalar& x : profile.breakpoints) breakpoints_.push_back(x * T);
     breakpoints_.back() = T;
-    const PlanLayout rows = layout();
-    coefficients_.resize(rows.rows(), piece_count * (nodes + 1));
-    CoefficientTable values = CoefficientTable::Zero(rows.rows(), nodes + 1);  // combined rows: finish_table
+    const PlanLayout rows = detail::transform_layout(model_.modes());  // theta_m rows: finish_table
+    coefficients_.resize(layout().rows(), piece_count * (nodes + 1));
+    TransformTable values = TransformTable::Zero(rows.rows(), nodes + 1);  // combined rows: finish_table
     typename ProfileShape<Scalar>::Table table(Operators::count(n), nodes + 1);
     typename ProfileShape<Scalar>::Row points(nodes + 1);
     for (int piece = 0; piece < piece_count; ++piece) {
@@ -306,8 +310,8 @@ class Plan {
         values.row(rows.deflection_acceleration(i)) =
             deflection_scale(i) * table.row(Operators::without(i, 2)) / (T * T);
       }
-      coefficients_.middleCols(piece * (nodes + 1), nodes + 1) =
-          detail::chebyshev_from_lobatto<Scalar, kQuantities>(values);
+      detail::copy_rows(rows, detail::chebyshev_from_lobatto<Scalar, kTransformRows>(values), layout(),
+                        coefficients_.middleCols(piece * (nodes + 1), nodes + 1));
     }
     finish_table(profile.symmetric && piece_count == 1 && !model_.is_damped());
   }

@@ -42,6 +42,42 @@ void load_sample(const Values& values, Sample& out, const PlanLayout& rows) noex
   out.deflection_acceleration = values.segment(rows.deflection_acceleration(0), n);
 }
 
+/// The layout the Lobatto-to-Chebyshev transform runs on: the standard one without the theta_m rows, which are
+/// combinations formed afterwards (combine_linear_rows). Eigen's blocked product rounds a row by its place in the
+/// blocks, so transforming only these rows keeps every other row's coefficients independent of the theta_m rows.
+inline constexpr PlanLayout transform_layout(int modes) noexcept {
+  return PlanLayout{modes, PlanKind{/*tip_angle=*/true, /*motor_angle=*/false, /*friction_torque=*/false}};
+}
+
+/// The rows of `from` (layout `source`) into `to` (layout `target`) quantity by quantity; a row only `target` has
+/// is zero.
+template <class From, class To>
+void copy_rows(const PlanLayout& source, const From& from, const PlanLayout& target, To&& to) {
+  to.setZero();
+  const auto copy = [&](int s, int t) {
+    if (s != PlanLayout::kAbsent && t != PlanLayout::kAbsent) to.row(t) = from.row(s);
+  };
+  copy(source.torque(), target.torque());
+  copy(source.clamped_angle(), target.clamped_angle());
+  copy(source.output(), target.output());
+  copy(source.angle(), target.angle());
+  copy(source.angle_acceleration(), target.angle_acceleration());
+  copy(source.tip_angle(), target.tip_angle());
+  copy(source.motor_angle(), target.motor_angle());
+  copy(source.clamped_angle_rate(), target.clamped_angle_rate());
+  copy(source.torque_rate(), target.torque_rate());
+  copy(source.output_rate(), target.output_rate());
+  copy(source.angle_rate(), target.angle_rate());
+  copy(source.tip_angle_rate(), target.tip_angle_rate());
+  copy(source.motor_angle_rate(), target.motor_angle_rate());
+  copy(source.friction_torque(), target.friction_torque());
+  for (int i = 0; i < source.modes; ++i) {
+    copy(source.deflection(i), target.deflection(i));
+    copy(source.deflection_acceleration(i), target.deflection_acceleration(i));
+    copy(source.deflection_rate(i), target.deflection_rate(i));
+  }
+}
+
 /// The rows linear in theta and delta, as the same combinations of the coefficient rows: theta_c = theta +
 /// sum phi_i'(0) delta_i (eq. (4), the hub gains), y_t = theta + sum phi_i(l)/l delta_i (eq. (5)) and theta_m =
 /// theta + sum psi_i,R delta_i (the input gains), each with its rate, where the layout has them.

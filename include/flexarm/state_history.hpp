@@ -63,11 +63,12 @@ template <class Scalar, int Modes, class Table>
 void tabulate_history(const ModalModel<Scalar, Modes>& model, const DesignOutput<Scalar, Modes>& design,
                       const StateHistory<Scalar, Modes>& history, PlanSample<Scalar, Modes>& s, Table& coefficients) {
   const int degree = history.degree;
-  const PlanLayout rows{model.modes()};
+  const PlanLayout rows = transform_layout(model.modes()), table_rows{model.modes()};  // theta_m rows: the Plan's
   const auto& breakpoints = history.breakpoints;
   const Eigen::Index piece_count = static_cast<Eigen::Index>(breakpoints.size()) - 1;
-  using Values = Eigen::Matrix<Scalar, Table::RowsAtCompileTime, Eigen::Dynamic>;
-  coefficients.resize(rows.rows(), piece_count * (degree + 1));
+  constexpr int kRows = Modes == Eigen::Dynamic ? Eigen::Dynamic : transform_layout(Modes).rows();
+  using Values = Eigen::Matrix<Scalar, kRows, Eigen::Dynamic>;
+  coefficients.resize(table_rows.rows(), piece_count * (degree + 1));
   Values values = Values::Zero(rows.rows(), degree + 1);
   for (Eigen::Index piece = 0; piece < piece_count; ++piece) {
     const Scalar left = breakpoints[static_cast<std::size_t>(piece)];
@@ -77,8 +78,8 @@ void tabulate_history(const ModalModel<Scalar, Modes>& model, const DesignOutput
       complete_state_sample(model, design, s);
       store_sample(s, values.col(j), rows);
     }
-    coefficients.middleCols(piece * (degree + 1), degree + 1) =
-        chebyshev_from_lobatto<Scalar, Table::RowsAtCompileTime>(values);
+    copy_rows(rows, chebyshev_from_lobatto<Scalar, kRows>(values), table_rows,
+              coefficients.middleCols(piece * (degree + 1), degree + 1));
   }
 }
 
