@@ -58,6 +58,10 @@ class Plan {
   static constexpr int kMaxQuantities = kMaxLayout.rows(), kMaxOddRows = kMaxLayout.odd_rows();
   static constexpr int kMaxEvenRows = kMaxLayout.even_rows();
   using CoefficientTable = Eigen::Matrix<Scalar, kQuantities, Eigen::Dynamic>;
+  /// The rows the Lobatto transform runs on (detail::transform_layout): all but theta_m's.
+  static constexpr int kTransformRows =
+      Modes == Eigen::Dynamic ? Eigen::Dynamic : detail::transform_layout(Modes).rows();
+  using TransformTable = Eigen::Matrix<Scalar, kTransformRows, Eigen::Dynamic>;
 
   /// The plan of any design-output profile from `initial` to `final_state`; every planner builds its plan here.
   /// The profile must be smooth enough for the inversion: C^(2 m n_e + 2) across its breakpoints.
@@ -159,8 +163,9 @@ class Plan {
            friction_at(piece, u, t);
   }
 
-  /// tau_d, theta_c,d and theta_c,d' at time t: the three rows eq. (15) needs, tabulated on their own so that a
-  /// control period pays for three polynomials only. Outside [0, T]: the boundary values with zero torque.
+  /// tau_d, theta_c,d, theta_c,d', theta_m,d and theta_m,d' at time t: the rows eq. (15) needs on a hub or a motor
+  /// encoder, tabulated on their own so that a control period pays for five polynomials only. Outside [0, T]: the
+  /// boundary values with zero torque.
   ControlReference<Scalar> control_reference(const Scalar& t) const noexcept {
     if (!held_.empty()) {
       const long tick = t >= 0 ? held_.tick_at(t) : 0;  // NaN: the start, as below
@@ -176,15 +181,15 @@ class Plan {
       u = local_u(piece, t);
     }
     const Eigen::Index count = degree_ + 1;
-    const Eigen::Matrix<Scalar, 3, 1> values =
-        detail::clenshaw_three_rows(control_coefficients_.middleCols(piece * count, count), u);
+    const Eigen::Matrix<Scalar, 5, 1> values =
+        detail::clenshaw_rows<5>(control_coefficients_.middleCols(piece * count, count), u);
     const bool inside = t >= 0 && t <= duration_;
-    return {inside ? values(0) + friction_at(piece, u, t) : Scalar(0), values(1), values(2)};
+    return {inside ? values(0) + friction_at(piece, u, t) : Scalar(0), values(1), values(2), values(3), values(4)};
   }
 
   /// The reference of tick k of a held-torque plan, with no floating-point time: level k (zero outside 0..N-1) and
-  /// theta_c, theta_c' at t_k. On a plan without ticks (ticks() == 0) every tick is out of range: zero torque, the
-  /// initial state.
+  /// theta_c, theta_c', theta_m, theta_m' at t_k. On a plan without ticks (ticks() == 0) every tick is out of range:
+  /// zero torque, the initial state.
   ControlReference<Scalar> control_reference_at_tick(long k) const noexcept {
     return held_.empty() ? control_reference(Scalar(-1)) : held_.control_reference(model_, k, Scalar(0));
   }
@@ -284,9 +289,9 @@ class Plan {
     breakpoints_.clear();
     for (const Scalar& x : profile.breakpoints) breakpoints_.push_back(x * T);
     breakpoints_.back() = T;
-    const PlanLayout rows = layout();
-    coefficients_.resize(rows.rows(), piece_count * (nodes + 1));
-    CoefficientTable values = CoefficientTable::Zero(rows.rows(), nodes + 1);  // combined rows: finish_table
+    const PlanLayout rows = detail::transform_layout(model_.modes());  // theta_m rows: finish_table
+    coefficients_.resize(layout().rows(), piece_count * (nodes + 1));
+    TransformTable values = TransformTable::Zero(rows.rows(), nodes + 1);  // combined rows: finish_table
     typename ProfileShape<Scalar>::Table table(Operators::count(n), nodes + 1);
     typename ProfileShape<Scalar>::Row points(nodes + 1);
     for (int piece = 0; piece < piece_count; ++piece) {
@@ -310,8 +315,8 @@ class Plan {
         values.row(rows.deflection_acceleration(i)) =
             deflection_scale(i) * table.row(Operators::without(i, 2)) / (T * T);
       }
-      coefficients_.middleCols(piece * (nodes + 1), nodes + 1) =
-          detail::chebyshev_from_lobatto<Scalar, kQuantities>(values);
+      detail::copy_rows(rows, detail::chebyshev_from_lobatto<Scalar, kTransformRows>(values), layout(),
+                        coefficients_.middleCols(piece * (nodes + 1), nodes + 1));
     }
     const bool split = split_at_rate_zeros();
     finish_table(profile.symmetric && piece_count == 1 && !split && !model_.is_damped());
@@ -406,7 +411,7 @@ class Plan {
   std::vector<Scalar> breakpoints_;
   CoefficientTable coefficients_;
   Eigen::Matrix<Scalar, Eigen::Dynamic, 1> torque_coefficients_;
-  Eigen::Matrix<Scalar, 3, Eigen::Dynamic> control_coefficients_;
+  Eigen::Matrix<Scalar, 5, Eigen::Dynamic> control_coefficients_;
   bool parity_split_ = false;
   Eigen::Matrix<Scalar, kOddRows, Eigen::Dynamic> odd_table_;
   Eigen::Matrix<Scalar, kEvenRows, Eigen::Dynamic> even_table_;

@@ -54,13 +54,14 @@ void parity_split_values(const OddTable& odd_table, const EvenTable& even_table,
   values.tail(even_table.rows()) = even_values;
 }
 
-/// Clenshaw's recurrence on the three rows of `table` (the control rows, one piece) at u at once: three independent
+/// Clenshaw's recurrence on the Rows rows of `table` (the control rows, one piece) at u at once: independent
 /// chains, no basis vector.
-template <class Table, class Scalar>
-Eigen::Matrix<Scalar, 3, 1> clenshaw_three_rows(const Table& table, const Scalar& u) noexcept {
-  Eigen::Matrix<Scalar, 3, 1> next = Eigen::Matrix<Scalar, 3, 1>::Zero(), after = next;
+template <int Rows, class Table, class Scalar>
+Eigen::Matrix<Scalar, Rows, 1> clenshaw_rows(const Table& table, const Scalar& u) noexcept {
+  using Column = Eigen::Matrix<Scalar, Rows, 1>;
+  Column next = Column::Zero(), after = next;
   for (Eigen::Index k = table.cols() - 1; k >= 1; --k) {
-    const Eigen::Matrix<Scalar, 3, 1> current = table.col(k) + 2 * u * next - after;
+    const Column current = table.col(k) + 2 * u * next - after;
     after = next;
     next = current;
   }
