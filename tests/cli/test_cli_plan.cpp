@@ -279,8 +279,10 @@ TEST_CASE("plan --format cpp writes the plan table as a header that reads back a
 
 TEST_CASE("simulate with joint friction: tau_friction and stuck after tau, the plant's friction scaled") {
   // Coulomb friction alone (F_s = F_c): the sliding joint's friction is +-F_c exactly, and at rest stiction holds
-  // it while the holding torque is within +-F_c (docs/friction.md#the-simulator).
-  const std::vector<std::string> args = {"simulate", "--time", "1", "--settle", "0.5", "--coulomb-friction", "0.1"};
+  // it while the holding torque is within +-F_c (docs/friction.md#the-simulator). The plan without its friction
+  // part, so that the joint sticks at the start and slides back and forth as the link rings.
+  const std::vector<std::string> args = {"simulate", "--time", "1", "--settle", "0.5", "--coulomb-friction", "0.1",
+                                         "--no-friction-compensation"};
   const auto with_scale = [&args](const char* scale) {
     auto more = args;
     more.insert(more.end(), {"--plant-friction-scale", scale});

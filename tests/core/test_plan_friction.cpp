@@ -145,8 +145,8 @@ TEST_CASE("where a state-to-state move reverses, the plan has a breakpoint at th
     ArmState<double> initial = ArmState<double>::rest(0.1, 3);
     initial.angle_rate = 1.0;
     const auto goal = ArmState<double>::rest(-0.3, 3);
-    const auto twin = flexarm::plan_state_to_state(frictionless, initial, goal, 2.0);
-    const auto plan = flexarm::plan_state_to_state(model, initial, goal, 2.0);
+    const auto twin = flexarm::plan_state_to_state(frictionless, {initial, goal, 2.0});
+    const auto plan = flexarm::plan_state_to_state(model, {initial, goal, 2.0});
     check_against_twin(plan, twin, 1e-9);  // re-sampled pieces' rounding
     REQUIRE(plan.pieces() > twin.pieces());
     auto s = plan.make_sample();
