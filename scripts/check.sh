@@ -15,11 +15,13 @@ source scripts/cpu_time.sh
 
 step() {  # step NAME COMMAND...: runs it, prints the wall and CPU time it took
   local name=$1 start=$SECONDS cpu_start
-  cpu_start=$(cpu_seconds)
+  cpu_now
+  cpu_start=$CPU_NOW
   shift
   echo "== check: $name" >&2
   "$@"
-  echo "== check: $name: $((SECONDS - start)) s, CPU $(($(cpu_seconds) - cpu_start)) s" >&2
+  cpu_now
+  echo "== check: $name: $((SECONDS - start)) s, CPU $((CPU_NOW - cpu_start)) s" >&2
 }
 
 sanitizers() {

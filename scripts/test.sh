@@ -6,12 +6,15 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/cpu_time.sh
 bash scripts/install-deps.sh
-start=$SECONDS cpu_start=$(cpu_seconds)
+cpu_now
+start=$SECONDS cpu_start=$CPU_NOW
 cmake --preset release >/dev/null
 cmake --build --preset release -j 2
-echo "== release build: $((SECONDS - start)) s, CPU $(($(cpu_seconds) - cpu_start)) s" >&2
-test_start=$SECONDS cpu_test_start=$(cpu_seconds)
+cpu_now
+echo "== release build: $((SECONDS - start)) s, CPU $((CPU_NOW - cpu_start)) s" >&2
+test_start=$SECONDS cpu_test_start=$CPU_NOW
 ctest --preset release "$@"
-echo "== release test suite: $((SECONDS - test_start)) s, CPU $(($(cpu_seconds) - cpu_test_start)) s" >&2
-echo "== release build and test suite: $((SECONDS - start)) s, CPU $(($(cpu_seconds) - cpu_start)) s" >&2
+cpu_now
+echo "== release test suite: $((SECONDS - test_start)) s, CPU $((CPU_NOW - cpu_test_start)) s" >&2
+echo "== release build and test suite: $((SECONDS - start)) s, CPU $((CPU_NOW - cpu_start)) s" >&2
 [ "${FLEXARM_CHECKS:-1}" = 0 ] || bash scripts/check.sh
